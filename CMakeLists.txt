@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.16)
+project(railsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Debian's Simbody 3.7 is built without NDEBUG and its StateImpl.h changes layout when NDEBUG is
+# defined: code that includes Simbody headers must never see -DNDEBUG. The default build type is an
+# optimised one without it, and NDEBUG is stripped from the standard configurations too.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Optimized (-O2 -g, no NDEBUG), Debug, ..." FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g" CACHE STRING "" FORCE)
+foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
+
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(Simbody REQUIRED)
+find_package(GTest REQUIRED)
+
+enable_testing()
+
+add_subdirectory(src)
+add_subdirectory(tests)
+add_subdirectory(examples)

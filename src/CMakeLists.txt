@@ -1,0 +1,22 @@
+# The library every command, test and example links: model description and loader, the
+# state-space engine, analysis and I/O.
+add_library(railsim_core STATIC
+  model/vehicle_description.cpp
+  model/free_free_beam.cpp
+  model/xml_reader.cpp
+  model/model_loader.cpp
+  statespace/state_space_model.cpp
+  analysis/modal_analysis.cpp
+  io/atomic_file.cpp
+  io/mode_report.cpp
+)
+target_include_directories(railsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railsim_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(railsim_core PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 ${urdfdom_LIBRARIES})
+
+add_executable(railsim
+  cli/main.cpp
+  cli/arguments.cpp
+  cli/command_modes.cpp
+)
+target_link_libraries(railsim PRIVATE railsim_core)

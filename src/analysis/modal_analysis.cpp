@@ -1,0 +1,116 @@
+#include "analysis/modal_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace railsim {
+namespace {
+
+// Bogies are the free bodies that a suspension element joins to a wheelset.
+std::set<int> findBogies(const VehicleDescription& vehicle) {
+  std::set<int> bogies;
+  for (const SuspensionElement& e : vehicle.elements) {
+    const Body& upper = vehicle.bodies[e.upper.body];
+    const Body& lower = vehicle.bodies[e.lower.body];
+    if (lower.role == BodyRole::kWheelset && upper.role == BodyRole::kFree)
+      bogies.insert(e.upper.body);
+    if (upper.role == BodyRole::kWheelset && lower.role == BodyRole::kFree)
+      bogies.insert(e.lower.body);
+  }
+  return bogies;
+}
+
+double wrapDegrees(double degrees) {
+  while (degrees > 180.0) degrees -= 360.0;
+  while (degrees <= -180.0) degrees += 360.0;
+  return degrees;
+}
+
+std::string nameMode(const Mode& mode, const std::vector<Coordinate>& free,
+                     const VehicleDescription& vehicle, const std::set<int>& bogies) {
+  const Coordinate& c = free[mode.dominant];
+  if (c.kind == Coordinate::Kind::kBending) return "bending " + std::to_string(c.mode + 1);
+  const bool is_bogie = bogies.count(c.body) > 0;
+  const std::string& body_name = vehicle.bodies[c.body].name;
+  if (c.kind == Coordinate::Kind::kPitch)
+    return is_bogie ? "bogie pitch (" + body_name + ")" : body_name + " pitch";
+  if (!is_bogie) return body_name + " bounce";
+  // Bogie bounce: in phase when every bogie's bounce moves within 90 degrees of the dominant one.
+  if (bogies.size() < 2) return "bogie bounce";
+  bool in_phase = true;
+  for (size_t k = 0; k < free.size(); ++k)
+    if (free[k].kind == Coordinate::Kind::kBounce && bogies.count(free[k].body) &&
+        std::abs(mode.phase_deg[k]) > 90.0)
+      in_phase = false;
+  return in_phase ? "in-phase bogie bounce" : "counter-phase bogie bounce";
+}
+
+// A real mode carried by the air-spring states: their relaxation, in or out of phase.
+std::string nameAirSpringMode(const Eigen::VectorXcd& y) {
+  if (y.size() < 2) return "air-spring relaxation";
+  Eigen::Index dominant = 0;
+  y.cwiseAbs().maxCoeff(&dominant);
+  for (Eigen::Index k = 0; k < y.size(); ++k)
+    if ((y(k) / y(dominant)).real() < 0.0) return "counter-phase air-spring relaxation";
+  return "in-phase air-spring relaxation";
+}
+
+}  // namespace
+
+std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle,
+                            const Eigen::MatrixXd& a) {
+  const int n_f = model.getNumFree();
+  const int n_y = model.getNumAirSpringStates();
+  const std::vector<Coordinate>& free = model.getFreeCoordinates();
+  const Eigen::VectorXd inertia = model.getMassMatrix().diagonal().tail(n_f);
+  const std::set<int> bogies = findBogies(vehicle);
+
+  Eigen::EigenSolver<Eigen::MatrixXd> solver(a);
+  const Eigen::VectorXcd values = solver.eigenvalues();
+  const Eigen::MatrixXcd vectors = solver.eigenvectors();
+  const double scale = values.cwiseAbs().maxCoeff();
+
+  std::vector<Mode> modes;
+  for (int j = 0; j < values.size(); ++j) {
+    Mode mode;
+    mode.eigenvalue = values(j);
+    const double re = values(j).real(), im = values(j).imag();
+    if (im < -1e-12 * scale) continue;  // keep one of each conjugate pair
+    mode.oscillatory = im > 1e-12 * scale;
+    mode.damped_angular_frequency_rad_s = mode.oscillatory ? im : 0.0;
+    mode.natural_angular_frequency_rad_s = std::abs(values(j));
+    mode.damping_ratio = -re / std::abs(values(j));
+    mode.damping_ratio_thesis = mode.oscillatory ? -re / im : 0.0;
+
+    Eigen::VectorXcd x = vectors.col(j).segment(model.displacementOffset(), n_f);
+    const Eigen::VectorXcd y = vectors.col(j).segment(model.airSpringOffset(), n_y);
+    const double norm = x.norm();
+    if (norm > 0.0) x /= norm;
+    Eigen::Index dominant = 0;
+    (inertia.array() * x.array().abs2()).maxCoeff(&dominant);
+    mode.dominant = static_cast<int>(dominant);
+    for (int k = 0; k < n_f; ++k) {
+      mode.amplitude.push_back(std::abs(x(k)));
+      const double phase = std::arg(x(k) / x(dominant)) * 180.0 / M_PI;
+      mode.phase_deg.push_back(std::abs(x(k)) > 0.0 ? wrapDegrees(phase) : 0.0);
+    }
+    if (!mode.oscillatory && n_y > 0 && y.cwiseAbs().maxCoeff() > norm) {
+      mode.name = nameAirSpringMode(y);
+    } else {
+      mode.name = nameMode(mode, free, vehicle, bogies);
+      if (!mode.oscillatory) mode.name += " (overdamped)";
+    }
+    modes.push_back(mode);
+  }
+  std::sort(modes.begin(), modes.end(), [](const Mode& l, const Mode& r) {
+    return l.natural_angular_frequency_rad_s < r.natural_angular_frequency_rad_s;
+  });
+  return modes;
+}
+
+std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle) {
+  return calcModes(model, vehicle, model.getA());
+}
+
+}  // namespace railsim

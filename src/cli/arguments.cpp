@@ -1,0 +1,37 @@
+#include "cli/arguments.h"
+
+#include <cstdlib>
+
+namespace railsim {
+
+Arguments::Arguments(const std::vector<std::string>& words,
+                     const std::set<std::string>& known_options) {
+  for (size_t i = 0; i < words.size(); ++i) {
+    const std::string& word = words[i];
+    if (word.rfind("--", 0) != 0) {
+      positional_.push_back(word);
+      continue;
+    }
+    if (known_options.count(word) == 0) throw UsageError("unknown option " + word);
+    if (i + 1 >= words.size()) throw UsageError("option " + word + " needs a value");
+    options_[word] = words[++i];
+  }
+}
+
+std::string Arguments::get(const std::string& option, const std::string& fallback) const {
+  const auto it = options_.find(option);
+  return it == options_.end() ? fallback : it->second;
+}
+
+int Arguments::getInt(const std::string& option, int fallback, int min, int max) const {
+  if (!has(option)) return fallback;
+  const std::string text = get(option);
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < min || value > max)
+    throw UsageError("option " + option + " expects an integer from " + std::to_string(min) +
+                     " to " + std::to_string(max) + ", got \"" + text + "\"");
+  return static_cast<int>(value);
+}
+
+}  // namespace railsim

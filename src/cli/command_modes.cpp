@@ -1,0 +1,37 @@
+#include <ostream>
+
+#include "analysis/modal_analysis.h"
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/mode_report.h"
+#include "model/model_error.h"
+#include "model/model_loader.h"
+#include "statespace/state_space_model.h"
+
+namespace railsim {
+
+int runModesCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words, {"--modes", "--csv"});
+  if (args.positional().size() != 1) throw UsageError("modes expects one MODEL file");
+  LoadOptions options;
+  options.bending_modes = args.getInt("--modes", 0, 1, 10);
+  const std::string& path = args.positional()[0];
+  const VehicleDescription vehicle = loadVehicle(path, options);
+  if (options.bending_modes > 0 && vehicle.flexible_bodies.empty())
+    throw ModelError(path + ":0: --modes given but the model has no <rail:flexible_body>");
+
+  const StateSpaceModel model(vehicle);
+  const std::vector<Mode> modes = calcModes(model, vehicle);
+  out << "railsim modes " << path << ": state-space model (thesis ch. 3), "
+      << model.getNumFree() << " free coordinates, " << model.getNumAirSpringStates()
+      << " air-spring states\n\n";
+  writeModeTable(out, modes, model.getFreeCoordinates());
+  if (args.has("--csv")) {
+    writeFileAtomically(args.get("--csv"), formatModeCsv(modes, model.getFreeCoordinates()));
+    out << "\nwrote " << args.get("--csv") << "\n";
+  }
+  return 0;
+}
+
+}  // namespace railsim

@@ -1,0 +1,13 @@
+// The railsim commands. Each returns the process exit status and writes its table to `out`.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace railsim {
+
+// railsim modes MODEL [--modes N] [--csv FILE]
+int runModesCommand(const std::vector<std::string>& words, std::ostream& out);
+
+}  // namespace railsim

@@ -1,0 +1,41 @@
+// railsim: railway-vehicle vertical dynamics. One verb per command; see README.md.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "model/model_error.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: railsim COMMAND ...\n"
+    "  railsim modes MODEL [--modes N] [--csv FILE]\n"
+    "      natural frequencies, damping ratios and mode shapes of the state-space model;\n"
+    "      --modes N overrides the number of carbody bending modes (1-10),\n"
+    "      --csv FILE also writes the table as CSV\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
+    std::cout << kUsage;
+    return words.empty() ? 2 : 0;
+  }
+  const std::vector<std::string> rest(words.begin() + 1, words.end());
+  try {
+    if (words[0] == "modes") return railsim::runModesCommand(rest, std::cout);
+    throw railsim::UsageError("unknown command \"" + words[0] + "\"");
+  } catch (const railsim::UsageError& e) {
+    std::cerr << "railsim: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const railsim::ModelError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "railsim: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,352 @@
+#include "model/model_loader.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "model/free_free_beam.h"
+#include "model/xml_reader.h"
+
+namespace railsim {
+namespace {
+
+using tinyxml2::XMLElement;
+
+constexpr int kMaxBendingModes = 10;
+
+// Keeps urdfdom's console_bridge messages off the terminal and remembers the last error, so that a
+// rejection by urdfdom still ends in one line of ours.
+class UrdfMessageCapture : public console_bridge::OutputHandler {
+ public:
+  UrdfMessageCapture() { console_bridge::useOutputHandler(this); }
+  ~UrdfMessageCapture() override { console_bridge::restorePreviousOutputHandler(); }
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) last_error = text;
+  }
+  std::string last_error;
+};
+
+// Rejects a non-zero rotation: the vertical model places links by translation only.
+void requireNoRotation(const XmlReader& xml, const XMLElement& origin) {
+  const Vec3 rpy = xml.optionalVec3(origin, "rpy", {0, 0, 0});
+  if (rpy[0] != 0.0 || rpy[1] != 0.0 || rpy[2] != 0.0)
+    xml.fail(origin, "attribute 'rpy' must be \"0 0 0\": the vertical model supports translated "
+                     "frames only");
+}
+
+Vec3 readOrigin(const XmlReader& xml, const XMLElement& parent) {
+  const XMLElement* origin = parent.FirstChildElement("origin");
+  if (origin == nullptr) return {0, 0, 0};
+  xml.rejectUnknownAttributes(*origin, {"xyz", "rpy"});
+  requireNoRotation(xml, *origin);
+  return xml.optionalVec3(*origin, "xyz", {0, 0, 0});
+}
+
+// Checks a <link>'s inertial data with line numbers before urdfdom (which has none) reads it.
+void checkLink(const XmlReader& xml, const XMLElement& link) {
+  const XMLElement* inertial = link.FirstChildElement("inertial");
+  if (inertial == nullptr) return;
+  readOrigin(xml, *inertial);
+  xml.requirePositive(xml.requireSingleChild(*inertial, "mass"), "value");
+  const XMLElement& inertia = xml.requireSingleChild(*inertial, "inertia");
+  for (const char* diagonal : {"ixx", "iyy", "izz"}) xml.requirePositive(inertia, diagonal);
+  for (const char* product : {"ixy", "ixz", "iyz"}) xml.requireNumber(inertia, product);
+}
+
+void checkJoint(const XmlReader& xml, const XMLElement& joint) {
+  if (xml.requireString(joint, "type") != "floating")
+    xml.fail(joint, "attribute 'type' must be \"floating\": joints only place links, the vehicle "
+                    "model decides their motions");
+  xml.requireString(xml.requireSingleChild(joint, "parent"), "link");
+  xml.requireString(xml.requireSingleChild(joint, "child"), "link");
+  readOrigin(xml, joint);
+}
+
+Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3 subtract(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+class Loader {
+ public:
+  Loader(const std::string& source_name, const LoadOptions& options)
+      : xml_(source_name), options_(options) {}
+
+  VehicleDescription load(const std::string& text) {
+    tinyxml2::XMLDocument document;
+    if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+      xml_.failAtLine(document.ErrorLineNum(),
+                      std::string("malformed XML: ") + document.ErrorName() + " " +
+                          (document.ErrorStr() ? document.ErrorStr() : ""));
+    const XMLElement* robot = document.RootElement();
+    if (robot == nullptr || std::strcmp(robot->Name(), "robot") != 0)
+      xml_.failAtLine(robot ? robot->GetLineNum() : 1, "expected a URDF <robot> root element");
+    description_.source_file = xml_.file();
+    description_.name = xml_.requireString(*robot, "name");
+    findRailPrefix(*robot);
+    sortChildren(*robot);
+    readUrdf(text);
+    for (const XMLElement* wheelset : rail_elements_["wheelset"]) readWheelset(*wheelset);
+    requireInertialForFreeBodies();
+    for (const char* kind : {"spring_damper", "nishimura_air_spring"})
+      for (const XMLElement* element : rail_elements_[kind]) readElement(*element);
+    for (const XMLElement* flexible : rail_elements_["flexible_body"]) readFlexibleBody(*flexible);
+    return std::move(description_);
+  }
+
+ private:
+  void findRailPrefix(const XMLElement& robot) {
+    for (const tinyxml2::XMLAttribute* a = robot.FirstAttribute(); a; a = a->Next())
+      if (std::strncmp(a->Name(), "xmlns:", 6) == 0 && std::strcmp(a->Value(), kRailNamespace) == 0)
+        rail_prefix_ = std::string(a->Name() + 6) + ":";
+    if (rail_prefix_.empty())
+      xml_.fail(robot, std::string("missing the extension namespace, expected xmlns:rail=\"") +
+                           kRailNamespace + "\"");
+  }
+
+  // Checks the URDF elements and files the extension elements by kind, in document order.
+  void sortChildren(const XMLElement& robot) {
+    static const std::set<std::string> kRailKinds = {"wheelset", "flexible_body", "spring_damper",
+                                                     "nishimura_air_spring"};
+    static const std::set<std::string> kUrdfIgnored = {"material", "transmission", "gazebo"};
+    for (const XMLElement* child = robot.FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
+      const std::string tag = child->Name();
+      if (tag == "link" || tag == "joint") {
+        const std::string name = xml_.requireString(*child, "name");
+        std::map<std::string, int>& lines = tag == "link" ? link_lines_ : joint_lines_;
+        if (!lines.emplace(name, child->GetLineNum()).second)
+          xml_.fail(*child, "duplicate " + tag + " name \"" + name + "\" (first on line " +
+                                std::to_string(lines[name]) + ")");
+        if (tag == "link") {
+          checkLink(xml_, *child);
+          link_order_.push_back(name);
+          link_elements_[name] = child;
+        } else {
+          checkJoint(xml_, *child);
+        }
+      } else if (tag.compare(0, rail_prefix_.size(), rail_prefix_) == 0) {
+        const std::string kind = tag.substr(rail_prefix_.size());
+        if (kRailKinds.count(kind) == 0)
+          xml_.fail(*child, "unknown element, expected one of <" + rail_prefix_ + "wheelset>, <" +
+                                rail_prefix_ + "flexible_body>, <" + rail_prefix_ +
+                                "spring_damper>, <" + rail_prefix_ + "nishimura_air_spring>");
+        rail_elements_[kind].push_back(child);
+      } else if (kUrdfIgnored.count(tag) == 0 && tag.find(':') == std::string::npos) {
+        xml_.fail(*child, "unknown element, expected <link>, <joint> or an <" + rail_prefix_ +
+                              "...> extension");
+      }
+    }
+    if (link_order_.empty()) xml_.fail(robot, "no <link> elements");
+  }
+
+  // Bodies from urdfdom's model; positions compose the joint origins from the root link.
+  void readUrdf(const std::string& text) {
+    urdf::ModelInterfaceSharedPtr model;
+    std::string urdf_error;
+    {
+      UrdfMessageCapture capture;
+      model = urdf::parseURDF(text);
+      urdf_error = capture.last_error;
+    }
+    if (!model) xml_.failAtLine(1, "urdfdom rejected the URDF: " + urdf_error);
+    std::map<std::string, Vec3> frame_positions;
+    addFramePositions(*model->getRoot(), {0, 0, 0}, frame_positions);
+    for (const std::string& name : link_order_) {
+      const urdf::LinkConstSharedPtr link = model->getLink(name);
+      Body body;
+      body.name = name;
+      body.source_line = link_lines_[name];
+      body.com_position_m = frame_positions.at(name);
+      if (link->inertial) {
+        const urdf::Vector3& p = link->inertial->origin.position;
+        body.com_position_m = add(body.com_position_m, {p.x, p.y, p.z});
+        body.mass_kg = link->inertial->mass;
+        body.pitch_inertia_kg_m2 = link->inertial->iyy;
+      }
+      link_frames_[name] = frame_positions.at(name);
+      description_.bodies.push_back(body);
+    }
+  }
+
+  void addFramePositions(const urdf::Link& link, const Vec3& position,
+                         std::map<std::string, Vec3>& positions) {
+    positions[link.name] = position;
+    for (const urdf::LinkSharedPtr& child : link.child_links) {
+      const urdf::Vector3& p = child->parent_joint->parent_to_joint_origin_transform.position;
+      addFramePositions(*child, add(position, {p.x, p.y, p.z}), positions);
+    }
+  }
+
+  int requireBody(const XMLElement& element) {
+    const std::string link = xml_.requireString(element, "link");
+    const int body = description_.findBody(link);
+    if (body < 0) xml_.fail(element, "link \"" + link + "\" does not exist");
+    return body;
+  }
+
+  void readWheelset(const XMLElement& element) {
+    xml_.rejectUnknownAttributes(element, {"link"});
+    Body& body = description_.bodies[requireBody(element)];
+    if (body.role == BodyRole::kWheelset) xml_.fail(element, "link is already a wheelset");
+    body.role = BodyRole::kWheelset;
+  }
+
+  void requireInertialForFreeBodies() {
+    int free_bodies = 0;
+    for (const Body& body : description_.bodies) {
+      if (body.role != BodyRole::kFree) continue;
+      ++free_bodies;
+      if (body.mass_kg <= 0.0)
+        xml_.fail(*link_elements_[body.name],
+                  "a free body needs <inertial> with mass and inertia (only wheelsets, whose "
+                  "motion is imposed, may omit it)");
+    }
+    if (free_bodies == 0)
+      xml_.failAtLine(1, "no free body: every link is a wheelset");
+  }
+
+  ElementEnd readEnd(const XMLElement& parent, const char* tag, int& line) {
+    const XMLElement& end = xml_.requireSingleChild(parent, (rail_prefix_ + tag).c_str());
+    xml_.rejectUnknownAttributes(end, {"link", "xyz"});
+    ElementEnd result;
+    result.body = requireBody(end);
+    const Body& body = description_.bodies[result.body];
+    const Vec3 point = add(link_frames_[body.name], xml_.optionalVec3(end, "xyz", {0, 0, 0}));
+    result.offset_from_com_m = subtract(point, body.com_position_m);
+    line = end.GetLineNum();
+    return result;
+  }
+
+  void readElement(const XMLElement& element) {
+    const std::string kind = std::string(element.Name()).substr(rail_prefix_.size());
+    SuspensionElement e;
+    e.name = xml_.requireString(element, "name");
+    e.source_line = element.GetLineNum();
+    for (const SuspensionElement& other : description_.elements)
+      if (other.name == e.name)
+        xml_.fail(element, "duplicate element name \"" + e.name + "\" (first on line " +
+                               std::to_string(other.source_line) + ")");
+    if (kind == "spring_damper") {
+      xml_.rejectUnknownAttributes(element, {"name", "stiffness", "damping"});
+      e.kind = ElementKind::kSpringDamper;
+      e.stiffness_N_per_m = xml_.requirePositive(element, "stiffness");
+      e.damping_N_s_per_m = xml_.requireNonNegative(element, "damping");
+    } else {
+      xml_.rejectUnknownAttributes(
+          element, {"name", "stiffness", "upper_stiffness", "lower_stiffness", "damping"});
+      e.kind = ElementKind::kNishimuraAirSpring;
+      e.stiffness_N_per_m = xml_.requirePositive(element, "stiffness");
+      e.upper_stiffness_N_per_m = xml_.requirePositive(element, "upper_stiffness");
+      e.lower_stiffness_N_per_m = xml_.requirePositive(element, "lower_stiffness");
+      // The damper carries the internal state's dynamics (c dy/dt = ...): it must be positive.
+      e.damping_N_s_per_m = xml_.requirePositive(element, "damping");
+    }
+    for (const XMLElement* child = element.FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
+      const std::string tag = child->Name();
+      if (tag != rail_prefix_ + "upper" && tag != rail_prefix_ + "lower")
+        xml_.fail(*child, "unknown element, expected <" + rail_prefix_ + "upper> or <" +
+                              rail_prefix_ + "lower>");
+    }
+    int upper_line = 0, lower_line = 0;
+    e.upper = readEnd(element, "upper", upper_line);
+    e.lower = readEnd(element, "lower", lower_line);
+    if (e.upper.body == e.lower.body)
+      xml_.failAtLine(lower_line, "<" + rail_prefix_ + "lower>: both ends of \"" + e.name +
+                                      "\" are on the same link");
+    description_.elements.push_back(e);
+  }
+
+  void readFlexibleBody(const XMLElement& element) {
+    xml_.rejectUnknownAttributes(element, {"link", "length", "bending_stiffness", "modes"});
+    FlexibleBody flexible;
+    flexible.body = requireBody(element);
+    const Body& body = description_.bodies[flexible.body];
+    if (body.role != BodyRole::kFree) xml_.fail(element, "a wheelset cannot be flexible");
+    for (const FlexibleBody& other : description_.flexible_bodies)
+      if (other.body == flexible.body) xml_.fail(element, "link is already flexible");
+    flexible.length_m = xml_.requirePositive(element, "length");
+    flexible.linear_density_kg_m = body.mass_kg / flexible.length_m;
+    const bool has_stiffness = element.Attribute("bending_stiffness") != nullptr;
+    const double bending_stiffness =
+        has_stiffness ? xml_.requirePositive(element, "bending_stiffness") : 0.0;
+    const int file_modes = xml_.requireInteger(element, "modes", 1, kMaxBendingModes);
+    const int mode_count = options_.bending_modes > 0 ? options_.bending_modes : file_modes;
+
+    std::map<int, const XMLElement*> mode_elements;
+    for (const XMLElement* child = element.FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
+      if (rail_prefix_ + "mode" != child->Name())
+        xml_.fail(*child, "unknown element, expected <" + rail_prefix_ + "mode>");
+      xml_.rejectUnknownAttributes(*child, {"number", "angular_frequency", "damping_ratio"});
+      const int number = xml_.requireInteger(*child, "number", 1, kMaxBendingModes);
+      if (!mode_elements.emplace(number, child).second)
+        xml_.fail(*child, "duplicate mode number " + std::to_string(number));
+    }
+    for (int i = 1; i <= mode_count; ++i) {
+      if (mode_elements.count(i) == 0)
+        xml_.fail(element, "uses " + std::to_string(mode_count) + " bending modes but has no <" +
+                               rail_prefix_ + "mode number=\"" + std::to_string(i) + "\">");
+      const XMLElement& mode_element = *mode_elements[i];
+      BendingMode mode;
+      mode.gamma_L = calcFreeFreeRoot(i);
+      if (mode_element.Attribute("angular_frequency") != nullptr)
+        mode.angular_frequency_rad_s = xml_.requirePositive(mode_element, "angular_frequency");
+      else if (has_stiffness)
+        mode.angular_frequency_rad_s = calcFreeFreeAngularFrequency(
+            mode.gamma_L, flexible.length_m, flexible.linear_density_kg_m, bending_stiffness);
+      else
+        xml_.fail(mode_element, "missing attribute 'angular_frequency' (needed when the "
+                                "flexible body has no 'bending_stiffness')");
+      mode.damping_ratio = xml_.requireNonNegative(mode_element, "damping_ratio");
+      mode.modal_mass_kg =
+          calcFreeFreeModalMass(mode.gamma_L, flexible.length_m, flexible.linear_density_kg_m);
+      flexible.modes.push_back(mode);
+    }
+    requireAttachmentsOnBeam(flexible, element);
+    description_.flexible_bodies.push_back(flexible);
+  }
+
+  void requireAttachmentsOnBeam(const FlexibleBody& flexible, const XMLElement& element) {
+    for (const SuspensionElement& e : description_.elements)
+      for (const ElementEnd* end : {&e.upper, &e.lower})
+        if (end->body == flexible.body &&
+            std::abs(end->offset_from_com_m[0]) > 0.5 * flexible.length_m)
+          xml_.fail(element, "element \"" + e.name + "\" is attached outside the beam's length");
+  }
+
+  XmlReader xml_;
+  LoadOptions options_;
+  VehicleDescription description_;
+  std::string rail_prefix_;
+  std::map<std::string, int> link_lines_;
+  std::map<std::string, int> joint_lines_;
+  std::map<std::string, const XMLElement*> link_elements_;
+  std::map<std::string, Vec3> link_frames_;
+  std::vector<std::string> link_order_;
+  std::map<std::string, std::vector<const XMLElement*>> rail_elements_;
+};
+
+}  // namespace
+
+VehicleDescription loadVehicleFromString(const std::string& xml, const std::string& source_name,
+                                         const LoadOptions& options) {
+  return Loader(source_name, options).load(xml);
+}
+
+VehicleDescription loadVehicle(const std::string& path, const LoadOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(path + ":0: cannot open the model file: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return loadVehicleFromString(text.str(), path, options);
+}
+
+}  // namespace railsim

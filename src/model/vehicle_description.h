@@ -1,0 +1,87 @@
+// The plain description of a vehicle, as loaded from a model file: SI units, no engine types.
+//
+// Frames: the vehicle frame has x forward (towards the front bogie), y to the left and z up; its
+// origin is the root link's origin. Positions are of centres of mass in that frame. Pitch follows
+// the thesis: positive nose-up, so a point at longitudinal offset dx from a body's centre of mass
+// moves vertically by z + dx * theta for small motions.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace railsim {
+
+using Vec3 = std::array<double, 3>;
+
+// What a body does in the vertical model.
+enum class BodyRole {
+  kFree,      // bounce and pitch are degrees of freedom (carbody, bogie frames)
+  kWheelset,  // vertical motion imposed by the track (constrained coordinate z_C)
+};
+
+struct Body {
+  std::string name;
+  BodyRole role = BodyRole::kFree;
+  double mass_kg = 0.0;
+  double pitch_inertia_kg_m2 = 0.0;  // about the centre of mass, axis y (URDF iyy)
+  Vec3 com_position_m{};             // in the vehicle frame
+  int source_line = 0;               // of the <link> element, for messages
+};
+
+// One end of a suspension element: a point fixed to a body.
+struct ElementEnd {
+  int body = -1;            // index into VehicleDescription::bodies
+  Vec3 offset_from_com_m{}; // point position relative to the body's centre of mass, vehicle axes
+};
+
+enum class ElementKind {
+  kSpringDamper,        // linear spring and damper in parallel
+  kNishimuraAirSpring,  // thesis eq. 3.4.1-3.4.4
+};
+
+// A suspension element acting vertically between two body points. Elongation is positive in
+// tension: dL = z_upper - z_lower; the force on the upper end is -k dL - c d(dL)/dt.
+struct SuspensionElement {
+  std::string name;
+  ElementKind kind = ElementKind::kSpringDamper;
+  ElementEnd upper;
+  ElementEnd lower;
+  // kSpringDamper: stiffness k and damping c. kNishimuraAirSpring: main spring k in parallel with
+  // the upper spring k_upper in series with (lower spring k_lower parallel to damper c).
+  double stiffness_N_per_m = 0.0;
+  double damping_N_s_per_m = 0.0;
+  double upper_stiffness_N_per_m = 0.0;
+  double lower_stiffness_N_per_m = 0.0;
+  int source_line = 0;
+};
+
+// One free-free bending mode of a flexible body.
+struct BendingMode {
+  double gamma_L = 0.0;              // root of cosh(gL) cos(gL) = 1
+  double angular_frequency_rad_s = 0.0;
+  double damping_ratio = 0.0;
+  double modal_mass_kg = 0.0;        // lambda * integral of Phi^2 over the length
+};
+
+// A body whose vertical bending is added to its rigid motion as a uniform free-free
+// Euler-Bernoulli beam of the given length centred on the body's centre of mass.
+struct FlexibleBody {
+  int body = -1;
+  double length_m = 0.0;
+  double linear_density_kg_m = 0.0;  // body mass / length
+  std::vector<BendingMode> modes;
+};
+
+struct VehicleDescription {
+  std::string source_file;
+  std::string name;
+  std::vector<Body> bodies;
+  std::vector<SuspensionElement> elements;
+  std::vector<FlexibleBody> flexible_bodies;
+
+  // Index of the body called `name`, or -1.
+  int findBody(const std::string& name) const;
+};
+
+}  // namespace railsim

@@ -1,0 +1,187 @@
+#include "statespace/state_space_model.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "model/free_free_beam.h"
+
+namespace railsim {
+
+StateSpaceModel::StateSpaceModel(const VehicleDescription& vehicle,
+                                 const std::vector<int>& controlled_elements)
+    : controlled_(controlled_elements) {
+  for (int e : controlled_) {
+    if (e < 0 || e >= static_cast<int>(vehicle.elements.size()))
+      throw std::invalid_argument("controlled element index out of range");
+    if (vehicle.elements[e].kind != ElementKind::kSpringDamper)
+      throw std::invalid_argument("only a spring-damper element can be controlled, not \"" +
+                                  vehicle.elements[e].name + "\"");
+  }
+  buildCoordinates(vehicle);
+  assemble(vehicle);
+  buildStateMatrices();
+}
+
+void StateSpaceModel::buildCoordinates(const VehicleDescription& vehicle) {
+  const int n_bodies = static_cast<int>(vehicle.bodies.size());
+  bounce_index_.assign(n_bodies, -1);
+  pitch_index_.assign(n_bodies, -1);
+  for (int b = 0; b < n_bodies; ++b) {
+    const Body& body = vehicle.bodies[b];
+    if (body.role == BodyRole::kWheelset)
+      constrained_.push_back({Coordinate::Kind::kWheelsetBounce, b, -1, body.name + ".z"});
+  }
+  for (int b = 0; b < n_bodies; ++b) {
+    const Body& body = vehicle.bodies[b];
+    if (body.role != BodyRole::kFree) continue;
+    free_.push_back({Coordinate::Kind::kBounce, b, -1, body.name + ".z"});
+    free_.push_back({Coordinate::Kind::kPitch, b, -1, body.name + ".pitch"});
+  }
+  for (const FlexibleBody& flexible : vehicle.flexible_bodies)
+    for (size_t i = 0; i < flexible.modes.size(); ++i)
+      free_.push_back({Coordinate::Kind::kBending, flexible.body, static_cast<int>(i),
+                       vehicle.bodies[flexible.body].name + ".G" + std::to_string(i + 1)});
+
+  // Positions in x = {x_C; x_F}.
+  const int n_c = static_cast<int>(constrained_.size());
+  for (int k = 0; k < n_c; ++k) bounce_index_[constrained_[k].body] = k;
+  bending_index_.assign(vehicle.flexible_bodies.size(), {});
+  for (int k = 0; k < static_cast<int>(free_.size()); ++k) {
+    const Coordinate& c = free_[k];
+    if (c.kind == Coordinate::Kind::kBounce) bounce_index_[c.body] = n_c + k;
+    if (c.kind == Coordinate::Kind::kPitch) pitch_index_[c.body] = n_c + k;
+  }
+  for (size_t f = 0; f < vehicle.flexible_bodies.size(); ++f)
+    for (int k = 0; k < static_cast<int>(free_.size()); ++k)
+      if (free_[k].kind == Coordinate::Kind::kBending &&
+          free_[k].body == vehicle.flexible_bodies[f].body)
+        bending_index_[f].push_back(n_c + k);
+}
+
+Eigen::RowVectorXd StateSpaceModel::calcPointJacobian(const VehicleDescription& vehicle,
+                                                      const ElementEnd& end) const {
+  const int n_x = static_cast<int>(constrained_.size() + free_.size());
+  Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n_x);
+  row(bounce_index_[end.body]) = 1.0;
+  if (pitch_index_[end.body] >= 0) row(pitch_index_[end.body]) = end.offset_from_com_m[0];
+  for (size_t f = 0; f < vehicle.flexible_bodies.size(); ++f) {
+    const FlexibleBody& flexible = vehicle.flexible_bodies[f];
+    if (flexible.body != end.body) continue;
+    // The beam runs from -L/2 to +L/2 about the centre of mass (Table 3.2: x_R = L/2 - a).
+    const double x_over_L = 0.5 + end.offset_from_com_m[0] / flexible.length_m;
+    for (size_t i = 0; i < flexible.modes.size(); ++i)
+      row(bending_index_[f][i]) = calcFreeFreeModeShape(flexible.modes[i].gamma_L, x_over_L);
+  }
+  return row;
+}
+
+void StateSpaceModel::assemble(const VehicleDescription& vehicle) {
+  const int n_x = static_cast<int>(constrained_.size() + free_.size());
+  const int n_elements = static_cast<int>(vehicle.elements.size());
+  const int n_f = getNumFree();
+  for (int e = 0; e < n_elements; ++e)
+    if (vehicle.elements[e].kind == ElementKind::kNishimuraAirSpring) air_springs_.push_back(e);
+  const int n_y = getNumAirSpringStates();
+  const int n_u = static_cast<int>(controlled_.size());
+
+  mass_ = Eigen::MatrixXd::Zero(n_x, n_x);
+  damping_ = Eigen::MatrixXd::Zero(n_x, n_x);
+  stiffness_ = Eigen::MatrixXd::Zero(n_x, n_x);
+  q_y_ = Eigen::MatrixXd::Zero(n_x, n_y);
+  q_u_ = Eigen::MatrixXd::Zero(n_x, n_u);
+  n1_ = Eigen::MatrixXd::Zero(n_y, n_y);
+  n2_ = Eigen::MatrixXd::Zero(n_y, n_f);
+  n3_ = Eigen::MatrixXd::Zero(n_y, n_y);
+  elongation_jacobian_ = Eigen::MatrixXd::Zero(n_elements, n_x);
+
+  // Rigid-body inertia M_d (3.3.4); wheelsets carry none, their motion is imposed.
+  for (size_t b = 0; b < vehicle.bodies.size(); ++b) {
+    if (vehicle.bodies[b].role != BodyRole::kFree) continue;
+    mass_(bounce_index_[b], bounce_index_[b]) = vehicle.bodies[b].mass_kg;
+    mass_(pitch_index_[b], pitch_index_[b]) = vehicle.bodies[b].pitch_inertia_kg_m2;
+  }
+  // Modal matrices M_m, K_m, R_m (3.1.6-3.1.9).
+  for (size_t f = 0; f < vehicle.flexible_bodies.size(); ++f) {
+    const std::vector<BendingMode>& modes = vehicle.flexible_bodies[f].modes;
+    for (size_t i = 0; i < modes.size(); ++i) {
+      const int k = bending_index_[f][i];
+      const double m = modes[i].modal_mass_kg, w = modes[i].angular_frequency_rad_s;
+      mass_(k, k) += m;
+      stiffness_(k, k) += m * w * w;
+      damping_(k, k) += 2.0 * modes[i].damping_ratio * m * w;
+    }
+  }
+
+  // Elements: ends' virtual displacements Lambda_ds = [J_upper; J_lower], elongation
+  // Lambda = J_upper - J_lower, and the split of an element force onto its two ends
+  // Lambda_Ff = [1; -1] (force on the upper end and its reaction on the lower one).
+  Eigen::Vector2d lambda_ff(1.0, -1.0);
+  for (int e = 0; e < n_elements; ++e) {
+    const SuspensionElement& element = vehicle.elements[e];
+    Eigen::MatrixXd lambda_ds(2, n_x);
+    lambda_ds.row(0) = calcPointJacobian(vehicle, element.upper);
+    lambda_ds.row(1) = calcPointJacobian(vehicle, element.lower);
+    const Eigen::RowVectorXd lambda = lambda_ds.row(0) - lambda_ds.row(1);
+    elongation_jacobian_.row(e) = lambda;
+    const Eigen::MatrixXd ltl = lambda.transpose() * lambda;
+    // Generalised force of a unit upper-end force: Lambda_ds^T Lambda_Ff (3.3.15, 3.4.9).
+    const Eigen::VectorXd unit_force_q = lambda_ds.transpose() * lambda_ff;
+
+    stiffness_ += element.stiffness_N_per_m * ltl;  // K_I, K_II (3.2.3, 3.2.6)
+    if (element.kind == ElementKind::kSpringDamper) {
+      const auto it = std::find(controlled_.begin(), controlled_.end(), e);
+      if (it == controlled_.end())
+        damping_ += element.damping_N_s_per_m * ltl;  // R_I, R_II (3.2.4, 3.2.7)
+      else
+        q_u_.col(it - controlled_.begin()) = unit_force_q;
+      continue;
+    }
+    // Nishimura: the upper spring's force -k_U (Lambda x - y) on the upper end gives
+    // Q_x = -k_U Lambda_ds^T Lambda_Ff Lambda and Q_y = +k_U Lambda_ds^T Lambda_Ff; K = K_1 - Q_x.
+    const int k = static_cast<int>(std::find(air_springs_.begin(), air_springs_.end(), e) -
+                                   air_springs_.begin());
+    const double k_u = element.upper_stiffness_N_per_m;
+    stiffness_ += k_u * unit_force_q * lambda;
+    q_y_.col(k) = k_u * unit_force_q;
+    // Continuity at the internal node (3.4.4): c y' + k_L y = k_U (Lambda_F x_F - y).
+    n1_(k, k) = element.damping_N_s_per_m;
+    n2_.row(k) = -k_u * lambda.tail(n_f);
+    n3_(k, k) = k_u + element.lower_stiffness_N_per_m;
+  }
+}
+
+void StateSpaceModel::buildStateMatrices() {
+  const int n_f = getNumFree();
+  const int n_c = static_cast<int>(constrained_.size());
+  const int n_y = getNumAirSpringStates();
+  const int n_u = static_cast<int>(controlled_.size());
+  const int n_v = getNumStates();
+
+  // Partitioning (3.3.5): the F rows; M_FC is zero because wheelsets carry no inertia.
+  const Eigen::MatrixXd m_ff = mass_.bottomRightCorner(n_f, n_f);
+  const Eigen::MatrixXd r_ff = damping_.bottomRightCorner(n_f, n_f);
+  const Eigen::MatrixXd k_ff = stiffness_.bottomRightCorner(n_f, n_f);
+  const Eigen::MatrixXd r_fc = damping_.bottomLeftCorner(n_f, n_c);
+  const Eigen::MatrixXd k_fc = stiffness_.bottomLeftCorner(n_f, n_c);
+  const Eigen::LDLT<Eigen::MatrixXd> m_ff_inv(m_ff);
+
+  a_ = Eigen::MatrixXd::Zero(n_v, n_v);
+  a_.block(0, 0, n_f, n_f) = -m_ff_inv.solve(r_ff);
+  a_.block(0, n_f, n_f, n_f) = -m_ff_inv.solve(k_ff);
+  a_.block(n_f, 0, n_f, n_f).setIdentity();
+  if (n_y > 0) {
+    const Eigen::MatrixXd n1_inv = n1_.inverse();  // diagonal, positive dampers
+    a_.block(0, 2 * n_f, n_f, n_y) = m_ff_inv.solve(q_y_.bottomRows(n_f));
+    a_.block(2 * n_f, n_f, n_y, n_f) = -n1_inv * n2_;
+    a_.block(2 * n_f, 2 * n_f, n_y, n_y) = -n1_inv * n3_;
+  }
+
+  b_c_ = Eigen::MatrixXd::Zero(n_v, 2 * n_c);
+  b_c_.block(0, 0, n_f, n_c) = -m_ff_inv.solve(r_fc);
+  b_c_.block(0, n_c, n_f, n_c) = -m_ff_inv.solve(k_fc);
+
+  b_f_ = Eigen::MatrixXd::Zero(n_v, n_u);
+  if (n_u > 0) b_f_.topRows(n_f) = m_ff_inv.solve(q_u_.bottomRows(n_f));
+}
+
+}  // namespace railsim
