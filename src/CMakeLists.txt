@@ -20,3 +20,5 @@ add_executable(railsim
   cli/command_modes.cpp
 )
 target_link_libraries(railsim PRIVATE railsim_core)
+# The command lands at build/railsim, where the README's commands call it.
+set_target_properties(railsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

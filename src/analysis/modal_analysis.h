@@ -16,12 +16,12 @@ struct Mode {
   std::complex<double> eigenvalue;  // 1/s; the one with Im >= 0 of a conjugate pair
   // Oscillatory: Im > 0. Otherwise a real eigenvalue (first-order or overdamped motion).
   bool oscillatory = false;
-  double damped_angular_frequency_rad_s = 0.0;  // Im(lambda), the thesis's omega_0
-  double natural_angular_frequency_rad_s = 0.0; // |lambda|
-  double damping_ratio = 0.0;                   // -Re(lambda) / |lambda|
-  double damping_ratio_thesis = 0.0;            // -Re(lambda) / Im(lambda), as the thesis estimates
-  std::string name;                             // e.g. "carbody bounce", "bending 1"
-  int dominant = -1;                            // index of the dominant free coordinate
+  double damped_angular_frequency_rad_s = 0.0;   // Im(lambda), the thesis's omega_0
+  double natural_angular_frequency_rad_s = 0.0;  // |lambda|
+  double damping_ratio = 0.0;                    // -Re(lambda) / |lambda|
+  double damping_ratio_thesis = 0.0;  // -Re(lambda) / Im(lambda), as the thesis estimates
+  std::string name;                   // e.g. "carbody bounce", "bending 1"
+  int dominant = -1;                  // index of the dominant free coordinate
   // Per free coordinate: |x_k| with the displacement part scaled to unit 2-norm, and the phase of
   // x_k relative to the dominant coordinate, degrees in (-180, 180].
   std::vector<double> amplitude;

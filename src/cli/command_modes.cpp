@@ -23,9 +23,8 @@ int runModesCommand(const std::vector<std::string>& words, std::ostream& out) {
 
   const StateSpaceModel model(vehicle);
   const std::vector<Mode> modes = calcModes(model, vehicle);
-  out << "railsim modes " << path << ": state-space model (thesis ch. 3), "
-      << model.getNumFree() << " free coordinates, " << model.getNumAirSpringStates()
-      << " air-spring states\n\n";
+  out << "railsim modes " << path << ": state-space model (thesis ch. 3), " << model.getNumFree()
+      << " free coordinates, " << model.getNumAirSpringStates() << " air-spring states\n\n";
   writeModeTable(out, modes, model.getFreeCoordinates());
   if (args.has("--csv")) {
     writeFileAtomically(args.get("--csv"), formatModeCsv(modes, model.getFreeCoordinates()));

@@ -20,9 +20,10 @@ std::string fixed(double value, int decimals) {
 void writeModeTable(std::ostream& out, const std::vector<Mode>& modes,
                     const std::vector<Coordinate>& free_coordinates) {
   out << "Natural frequencies (eigenvalues lambda of A; omega_0 = Im lambda, f = omega_0 / 2 pi)\n";
-  out << std::left << std::setw(4) << "#" << std::setw(38) << "mode" << std::right
-      << std::setw(12) << "f [Hz]" << std::setw(16) << "omega_0 [rad/s]" << std::setw(12)
-      << "xi=-Re/Im" << std::setw(14) << "xi=-Re/|lam|" << "\n";
+  out << std::left << std::setw(4) << "#" << std::setw(38) << "mode" << std::right << std::setw(12)
+      << "f [Hz]" << std::setw(16) << "omega_0 [rad/s]" << std::setw(12) << "xi=-Re/Im"
+      << std::setw(14) << "xi=-Re/|lam|"
+      << "\n";
   for (size_t i = 0; i < modes.size(); ++i) {
     const Mode& m = modes[i];
     out << std::left << std::setw(4) << i + 1 << std::setw(38) << m.name << std::right;

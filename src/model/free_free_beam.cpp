@@ -7,7 +7,9 @@ namespace railsim {
 namespace {
 
 // cos(x) - 1/cosh(x) has the roots of cosh(x) cos(x) = 1 and stays of order one.
-double characteristic(double x) { return std::cos(x) - 1.0 / std::cosh(x); }
+double characteristic(double x) {
+  return std::cos(x) - 1.0 / std::cosh(x);
+}
 
 }  // namespace
 

@@ -38,8 +38,9 @@ class UrdfMessageCapture : public console_bridge::OutputHandler {
 void requireNoRotation(const XmlReader& xml, const XMLElement& origin) {
   const Vec3 rpy = xml.optionalVec3(origin, "rpy", {0, 0, 0});
   if (rpy[0] != 0.0 || rpy[1] != 0.0 || rpy[2] != 0.0)
-    xml.fail(origin, "attribute 'rpy' must be \"0 0 0\": the vertical model supports translated "
-                     "frames only");
+    xml.fail(origin,
+             "attribute 'rpy' must be \"0 0 0\": the vertical model supports translated "
+             "frames only");
 }
 
 Vec3 readOrigin(const XmlReader& xml, const XMLElement& parent) {
@@ -63,15 +64,20 @@ void checkLink(const XmlReader& xml, const XMLElement& link) {
 
 void checkJoint(const XmlReader& xml, const XMLElement& joint) {
   if (xml.requireString(joint, "type") != "floating")
-    xml.fail(joint, "attribute 'type' must be \"floating\": joints only place links, the vehicle "
-                    "model decides their motions");
+    xml.fail(joint,
+             "attribute 'type' must be \"floating\": joints only place links, the vehicle "
+             "model decides their motions");
   xml.requireString(xml.requireSingleChild(joint, "parent"), "link");
   xml.requireString(xml.requireSingleChild(joint, "child"), "link");
   readOrigin(xml, joint);
 }
 
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 subtract(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 add(const Vec3& a, const Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+Vec3 subtract(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 
 class Loader {
  public:
@@ -80,10 +86,14 @@ class Loader {
 
   VehicleDescription load(const std::string& text) {
     tinyxml2::XMLDocument document;
-    if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+    if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+      // ErrorStr() repeats the name and line before its detail ("...Line number=7: detail").
+      const std::string detail = document.ErrorStr() ? document.ErrorStr() : "";
+      const size_t colon = detail.find(": ");
       xml_.failAtLine(document.ErrorLineNum(),
-                      std::string("malformed XML: ") + document.ErrorName() + " " +
-                          (document.ErrorStr() ? document.ErrorStr() : ""));
+                      std::string("malformed XML (") + document.ErrorName() + ")" +
+                          (colon == std::string::npos ? "" : ": " + detail.substr(colon + 2)));
+    }
     const XMLElement* robot = document.RootElement();
     if (robot == nullptr || std::strcmp(robot->Name(), "robot") != 0)
       xml_.failAtLine(robot ? robot->GetLineNum() : 1, "expected a URDF <robot> root element");
@@ -130,6 +140,7 @@ class Loader {
           link_elements_[name] = child;
         } else {
           checkJoint(xml_, *child);
+          joint_elements_.push_back(child);
         }
       } else if (tag.compare(0, rail_prefix_.size(), rail_prefix_) == 0) {
         const std::string kind = tag.substr(rail_prefix_.size());
@@ -144,6 +155,13 @@ class Loader {
       }
     }
     if (link_order_.empty()) xml_.fail(robot, "no <link> elements");
+    for (const XMLElement* joint : joint_elements_)
+      for (const char* end : {"parent", "child"}) {
+        const XMLElement& link = *joint->FirstChildElement(end);
+        if (link_lines_.count(link.Attribute("link")) == 0)
+          xml_.fail(link, std::string("link \"") + link.Attribute("link") + "\" of joint \"" +
+                              joint->Attribute("name") + "\" does not exist");
+      }
   }
 
   // Bodies from urdfdom's model; positions compose the joint origins from the root link.
@@ -208,8 +226,7 @@ class Loader {
                   "a free body needs <inertial> with mass and inertia (only wheelsets, whose "
                   "motion is imposed, may omit it)");
     }
-    if (free_bodies == 0)
-      xml_.failAtLine(1, "no free body: every link is a wheelset");
+    if (free_bodies == 0) xml_.failAtLine(1, "no free body: every link is a wheelset");
   }
 
   ElementEnd readEnd(const XMLElement& parent, const char* tag, int& line) {
@@ -303,8 +320,9 @@ class Loader {
         mode.angular_frequency_rad_s = calcFreeFreeAngularFrequency(
             mode.gamma_L, flexible.length_m, flexible.linear_density_kg_m, bending_stiffness);
       else
-        xml_.fail(mode_element, "missing attribute 'angular_frequency' (needed when the "
-                                "flexible body has no 'bending_stiffness')");
+        xml_.fail(mode_element,
+                  "missing attribute 'angular_frequency' (needed when the "
+                  "flexible body has no 'bending_stiffness')");
       mode.damping_ratio = xml_.requireNonNegative(mode_element, "damping_ratio");
       mode.modal_mass_kg =
           calcFreeFreeModalMass(mode.gamma_L, flexible.length_m, flexible.linear_density_kg_m);
@@ -329,6 +347,7 @@ class Loader {
   std::map<std::string, int> link_lines_;
   std::map<std::string, int> joint_lines_;
   std::map<std::string, const XMLElement*> link_elements_;
+  std::vector<const XMLElement*> joint_elements_;
   std::map<std::string, Vec3> link_frames_;
   std::vector<std::string> link_order_;
   std::map<std::string, std::vector<const XMLElement*>> rail_elements_;

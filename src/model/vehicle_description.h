@@ -31,8 +31,8 @@ struct Body {
 
 // One end of a suspension element: a point fixed to a body.
 struct ElementEnd {
-  int body = -1;            // index into VehicleDescription::bodies
-  Vec3 offset_from_com_m{}; // point position relative to the body's centre of mass, vehicle axes
+  int body = -1;             // index into VehicleDescription::bodies
+  Vec3 offset_from_com_m{};  // point position relative to the body's centre of mass, vehicle axes
 };
 
 enum class ElementKind {
@@ -58,10 +58,10 @@ struct SuspensionElement {
 
 // One free-free bending mode of a flexible body.
 struct BendingMode {
-  double gamma_L = 0.0;              // root of cosh(gL) cos(gL) = 1
+  double gamma_L = 0.0;  // root of cosh(gL) cos(gL) = 1
   double angular_frequency_rad_s = 0.0;
   double damping_ratio = 0.0;
-  double modal_mass_kg = 0.0;        // lambda * integral of Phi^2 over the length
+  double modal_mass_kg = 0.0;  // lambda * integral of Phi^2 over the length
 };
 
 // A body whose vertical bending is added to its rigid motion as a uniform free-free

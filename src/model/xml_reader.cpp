@@ -9,11 +9,24 @@
 namespace railsim {
 namespace {
 
-std::string describe(const tinyxml2::XMLElement& element) {
+std::string tagWithName(const tinyxml2::XMLElement& element) {
   std::string text = "<" + std::string(element.Name());
   if (const char* name = element.Attribute("name")) text += " name=\"" + std::string(name) + "\"";
   if (const char* link = element.Attribute("link")) text += " link=\"" + std::string(link) + "\"";
   return text + ">";
+}
+
+// The element, and for an anonymous one (<mass>, <inertia>) the nearest named ancestor.
+std::string describe(const tinyxml2::XMLElement& element) {
+  std::string text = tagWithName(element);
+  if (element.Attribute("name") || element.Attribute("link")) return text;
+  for (const tinyxml2::XMLNode* up = element.Parent(); up != nullptr; up = up->Parent()) {
+    const tinyxml2::XMLElement* ancestor = up->ToElement();
+    if (ancestor && (ancestor->Attribute("name") || ancestor->Attribute("link")) &&
+        ancestor->Parent() != nullptr && ancestor->Parent()->ToDocument() == nullptr)
+      return text + " in " + tagWithName(*ancestor);
+  }
+  return text;
 }
 
 }  // namespace
@@ -102,8 +115,8 @@ void XmlReader::rejectUnknownAttributes(const tinyxml2::XMLElement& element,
     if (std::find(allowed.begin(), allowed.end(), a->Name()) == allowed.end()) {
       std::string list;
       for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
-      fail(element, "unknown attribute '" + std::string(a->Name()) + "' (expected one of: " +
-                        list + ")");
+      fail(element,
+           "unknown attribute '" + std::string(a->Name()) + "' (expected one of: " + list + ")");
     }
   }
 }

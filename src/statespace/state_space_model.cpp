@@ -78,7 +78,6 @@ Eigen::RowVectorXd StateSpaceModel::calcPointJacobian(const VehicleDescription& 
 void StateSpaceModel::assemble(const VehicleDescription& vehicle) {
   const int n_x = static_cast<int>(constrained_.size() + free_.size());
   const int n_elements = static_cast<int>(vehicle.elements.size());
-  const int n_f = getNumFree();
   for (int e = 0; e < n_elements; ++e)
     if (vehicle.elements[e].kind == ElementKind::kNishimuraAirSpring) air_springs_.push_back(e);
   const int n_y = getNumAirSpringStates();
@@ -90,7 +89,7 @@ void StateSpaceModel::assemble(const VehicleDescription& vehicle) {
   q_y_ = Eigen::MatrixXd::Zero(n_x, n_y);
   q_u_ = Eigen::MatrixXd::Zero(n_x, n_u);
   n1_ = Eigen::MatrixXd::Zero(n_y, n_y);
-  n2_ = Eigen::MatrixXd::Zero(n_y, n_f);
+  n2_ = Eigen::MatrixXd::Zero(n_y, n_x);
   n3_ = Eigen::MatrixXd::Zero(n_y, n_y);
   elongation_jacobian_ = Eigen::MatrixXd::Zero(n_elements, n_x);
 
@@ -143,9 +142,9 @@ void StateSpaceModel::assemble(const VehicleDescription& vehicle) {
     const double k_u = element.upper_stiffness_N_per_m;
     stiffness_ += k_u * unit_force_q * lambda;
     q_y_.col(k) = k_u * unit_force_q;
-    // Continuity at the internal node (3.4.4): c y' + k_L y = k_U (Lambda_F x_F - y).
+    // Continuity at the internal node (3.4.4): c y' + k_L y = k_U (Lambda x - y).
     n1_(k, k) = element.damping_N_s_per_m;
-    n2_.row(k) = -k_u * lambda.tail(n_f);
+    n2_.row(k) = -k_u * lambda;
     n3_(k, k) = k_u + element.lower_stiffness_N_per_m;
   }
 }
@@ -172,13 +171,15 @@ void StateSpaceModel::buildStateMatrices() {
   if (n_y > 0) {
     const Eigen::MatrixXd n1_inv = n1_.inverse();  // diagonal, positive dampers
     a_.block(0, 2 * n_f, n_f, n_y) = m_ff_inv.solve(q_y_.bottomRows(n_f));
-    a_.block(2 * n_f, n_f, n_y, n_f) = -n1_inv * n2_;
+    a_.block(2 * n_f, n_f, n_y, n_f) = -n1_inv * n2_.rightCols(n_f);
     a_.block(2 * n_f, 2 * n_f, n_y, n_y) = -n1_inv * n3_;
   }
 
   b_c_ = Eigen::MatrixXd::Zero(n_v, 2 * n_c);
   b_c_.block(0, 0, n_f, n_c) = -m_ff_inv.solve(r_fc);
   b_c_.block(0, n_c, n_f, n_c) = -m_ff_inv.solve(k_fc);
+  // An air spring on a wheelset (never in the thesis's vehicles) is driven by z_C directly.
+  if (n_y > 0) b_c_.block(2 * n_f, n_c, n_y, n_c) = -n1_.inverse() * n2_.leftCols(n_c);
 
   b_f_ = Eigen::MatrixXd::Zero(n_v, n_u);
   if (n_u > 0) b_f_.topRows(n_f) = m_ff_inv.solve(q_u_.bottomRows(n_f));

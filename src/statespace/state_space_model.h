@@ -4,7 +4,7 @@
 //
 //   x = {x_C; x_F},  x_C = wheelset vertical displacements, x_F = {z, theta per free body; G_i}
 //   M x'' + R x' + K x = Q_y y + Q_u u_F                           (3.3.16, 3.4.13)
-//   N1 y' + N2 x_F + N3 y = 0      (Nishimura states y, one per air spring, 3.4.14)
+//   N1 y' + N2 x + N3 y = 0        (Nishimura states y, one per air spring, 3.4.14)
 //   v' = A v + B_C u_C + B_F u_F,  v = {x_F'; x_F; y},  u_C = {z_C'; z_C}    (3.3.8, 3.4.17)
 //
 // u_F holds, for each controlled element, the force on its upper end (N, positive upwards); its
@@ -23,8 +23,8 @@ namespace railsim {
 struct Coordinate {
   enum class Kind { kWheelsetBounce, kBounce, kPitch, kBending };
   Kind kind;
-  int body;       // index into VehicleDescription::bodies
-  int mode = -1;  // bending mode index (0-based) for kBending
+  int body;          // index into VehicleDescription::bodies
+  int mode = -1;     // bending mode index (0-based) for kBending
   std::string name;  // e.g. "bogie_1.z", "carbody.pitch", "carbody.G1"
 };
 
@@ -78,9 +78,9 @@ class StateSpaceModel {
 
   Eigen::MatrixXd elongation_jacobian_;
   Eigen::MatrixXd mass_, damping_, stiffness_;
-  Eigen::MatrixXd q_y_;            // n_x by n_y, air-spring states into the forces
-  Eigen::MatrixXd q_u_;            // n_x by n_u, controlled forces into the forces (3.3.15)
-  Eigen::MatrixXd n1_, n2_, n3_;   // 3.4.14, n2 over x_F
+  Eigen::MatrixXd q_y_;           // n_x by n_y, air-spring states into the forces
+  Eigen::MatrixXd q_u_;           // n_x by n_u, controlled forces into the forces (3.3.15)
+  Eigen::MatrixXd n1_, n2_, n3_;  // 3.4.14; n2 over the whole x (thesis: x_F only)
   Eigen::MatrixXd a_, b_c_, b_f_;
 };
 

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# One-step setup for a fresh Debian 12 machine: installs what is missing (apt-get, as root or
+# through sudo), builds, then runs the main job or the tests.
+#   ./setup.sh run    modal analysis of the default vehicle, models/config1.urdf
+#   ./setup.sh test   the whole test suite with ctest
+set -euo pipefail
+cd "$(dirname "$0")"
+
+job="${1:-}"
+if [[ "$job" != run && "$job" != test ]]; then
+  echo "usage: ./setup.sh run|test" >&2
+  exit 2
+fi
+
+# Build tools and the Debian packages the build needs (README.md says why each is there).
+packages=(g++ make cmake libeigen3-dev libsimbody-dev liburdfdom-dev libtinyxml-dev
+          libtinyxml2-dev libconsole-bridge-dev libgtest-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if (( ${#missing[@]} > 0 )); then
+  echo "setup.sh: installing ${missing[*]}"
+  if [[ $(id -u) -eq 0 ]]; then sudo=(); else sudo=(sudo); fi
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build
+cmake --build build -j "$(nproc)"
+
+if [[ "$job" == run ]]; then
+  ./build/railsim modes models/config1.urdf
+else
+  ctest --test-dir build --output-on-failure -j "$(nproc)"
+fi

@@ -1,0 +1,127 @@
+// The railsim executable: the modes command's table and CSV, and bad input ending in one line on
+// standard error, exit status 2 and no output file.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "support/test_paths.h"
+
+namespace railsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("railsim_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RunResult run(const std::string& arguments) {
+    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
+    const std::string command =
+        std::string(RAILSIM_EXECUTABLE) + " " + arguments + " >" + out + " 2>" + err;
+    const int raw = std::system(command.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, test::readText(out), test::readText(err)};
+  }
+
+  std::string writeModel(const std::string& from, const std::string& to) {
+    std::string text = test::readText(test::sourcePath("models/config1.urdf"));
+    text.replace(text.find(from), from.size(), to);
+    const std::string path = (dir_ / "bad.urdf").string();
+    FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    return path;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, ModesPrintsTheTables) {
+  const RunResult r = run(test::sourcePath("models/config1.urdf").insert(0, "modes "));
+  EXPECT_EQ(r.status, 0) << r.err;
+  for (const char* part :
+       {"carbody bounce", "carbody pitch", "in-phase bogie bounce", "counter-phase bogie bounce",
+        "bogie pitch", "bending 1", "bending 2", "0.8065", "Mode shapes", "carbody.G2"})
+    EXPECT_NE(r.out.find(part), std::string::npos) << part;
+}
+
+TEST_F(CliTest, ModesWritesCsv) {
+  const std::string csv = (dir_ / "modes.csv").string();
+  const RunResult r = run("modes " + test::sourcePath("models/config2.urdf") + " --csv " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = test::readText(csv);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 11);  // header and 10 modes
+  EXPECT_EQ(text.rfind("mode,name,eigenvalue_re_per_s", 0), 0u);
+  EXPECT_NE(text.find("\"bogie pitch (bogie_1)\""), std::string::npos);
+}
+
+TEST_F(CliTest, ModeCountOption) {
+  const RunResult r = run("modes " + test::sourcePath("models/config1.urdf") + " --modes 4");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("bending 4"), std::string::npos);
+  EXPECT_EQ(run("modes " + test::sourcePath("models/config1.urdf") + " --modes 0").status, 2);
+}
+
+TEST_F(CliTest, UsageErrors) {
+  EXPECT_EQ(run("").status, 2);
+  EXPECT_EQ(run("fly").status, 2);
+  EXPECT_EQ(run("modes").status, 2);
+  EXPECT_EQ(run("modes a.urdf --bogus 1").status, 2);
+  EXPECT_EQ(run("--help").status, 0);
+}
+
+// Each bad model: exit 2, one line on stderr naming the file and line, nothing on stdout, no CSV.
+class CliBadInput : public CliTest,
+                    public ::testing::WithParamInterface<std::pair<std::string, std::string>> {};
+
+TEST_P(CliBadInput, OneLineExitTwoNoOutput) {
+  const std::string model = writeModel(GetParam().first, GetParam().second);
+  const std::string csv = (dir_ / "modes.csv").string();
+  const RunResult r = run("modes " + model + " --csv " + csv);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind(model + ":", 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(csv));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInput,
+    ::testing::Values(std::make_pair("</rail:spring_damper>", "</rail:spring>"),
+                      std::make_pair("stiffness=\"2400000\"", "stiffness=\"x\""),
+                      std::make_pair("damping=\"5000\"", "damping=\"nan\""),
+                      std::make_pair("<mass value=\"3000\"/>", "<mass value=\"-1\"/>"),
+                      std::make_pair("iyy=\"2200\"", "iyy=\"0\""),
+                      std::make_pair("length=\"24.5\"", "length=\"0\""),
+                      std::make_pair("damping=\"40000\"", "damping=\"-3\""),
+                      std::make_pair("</robot>", "<rail:bogie/></robot>"),
+                      std::make_pair("lower link=\"wheelset_11\"", "lower link=\"nowhere\""),
+                      std::make_pair("child link=\"wheelset_11\"", "child link=\"nowhere\""),
+                      std::make_pair("name=\"primary_12\"", "name=\"primary_11\"")));
+
+TEST_F(CliTest, MissingModelFile) {
+  const RunResult r = run("modes /nonexistent/model.urdf");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "/nonexistent/model.urdf:0: cannot open the model file: No such file or "
+            "directory\n");
+}
+
+}  // namespace
+}  // namespace railsim
