@@ -8,3 +8,8 @@ foreach(config config1 config2)
   set_tests_properties(example_modal_summary_${config} PROPERTIES
                        PASS_REGULAR_EXPRESSION "carbody bounce.*bending 1")
 endforeach()
+
+add_executable(beam_modes beam_modes.cpp)
+target_link_libraries(beam_modes PRIVATE railsim_core)
+add_test(NAME example_beam_modes COMMAND beam_modes)
+set_tests_properties(example_beam_modes PROPERTIES PASS_REGULAR_EXPRESSION "4.7300.*32.293")

@@ -8,8 +8,12 @@ namespace railsim {
 namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
+// Amplitudes below this carry no meaningful phase (the thesis neglects them too).
+constexpr double kNegligibleAmplitude = 1e-6;
 
 std::string fixed(double value, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  if (std::round(value * scale) == 0.0) value = 0.0;  // no "-0"
   std::ostringstream text;
   text << std::fixed << std::setprecision(decimals) << value;
   return text.str();
@@ -39,7 +43,7 @@ void writeModeTable(std::ostream& out, const std::vector<Mode>& modes,
   }
 
   out << "\nMode shapes (amplitude: displacement part of the eigenvector scaled to unit norm;\n"
-         "phase: degrees relative to the dominant coordinate, marked *)\n";
+         "phase: degrees relative to the dominant coordinate, marked *; - where the amplitude is below 1e-6)\n";
   out << std::left << std::setw(38) << "mode" << std::right;
   for (const Coordinate& c : free_coordinates) out << std::setw(15) << c.name;
   out << "\n";
@@ -56,7 +60,8 @@ void writeModeTable(std::ostream& out, const std::vector<Mode>& modes,
       out << "  real eigenvalue";
     out << std::right;
     for (size_t k = 0; k < m.phase_deg.size(); ++k)
-      out << std::setw(15) << fixed(m.phase_deg[k], 0) + " deg";
+      out << std::setw(15)
+          << (m.amplitude[k] < kNegligibleAmplitude ? "-" : fixed(m.phase_deg[k], 0) + " deg");
     out << "\n";
   }
 }
@@ -77,7 +82,10 @@ std::string formatModeCsv(const std::vector<Mode>& modes,
         << m.damped_angular_frequency_rad_s << "," << m.damping_ratio_thesis << ","
         << m.damping_ratio << "," << free_coordinates[m.dominant].name;
     for (double a : m.amplitude) csv << "," << a;
-    for (double p : m.phase_deg) csv << "," << p;
+    for (size_t k = 0; k < m.phase_deg.size(); ++k) {
+      csv << ",";
+      if (m.amplitude[k] >= kNegligibleAmplitude) csv << m.phase_deg[k];
+    }
     csv << "\n";
   }
   return csv.str();
