@@ -14,11 +14,22 @@ target_include_directories(railsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(railsim_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(railsim_core PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 ${urdfdom_LIBRARIES})
 
+# The Simbody engine. Simbody's imported targets put its headers on the system include path, and
+# none of these files may be compiled with -DNDEBUG (see the top-level CMakeLists.txt).
+add_library(railsim_simbody STATIC
+  simbody/attachment_point.cpp
+  simbody/suspension_force.cpp
+  simbody/modal_beam.cpp
+  simbody/simbody_vehicle.cpp
+  simbody/simbody_linearization.cpp
+)
+target_link_libraries(railsim_simbody PUBLIC railsim_core ${Simbody_LIBRARIES})
+
 add_executable(railsim
   cli/main.cpp
   cli/arguments.cpp
   cli/command_modes.cpp
 )
-target_link_libraries(railsim PRIVATE railsim_core)
+target_link_libraries(railsim PRIVATE railsim_core railsim_simbody)
 # The command lands at build/railsim, where the README's commands call it.
 set_target_properties(railsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,8 +7,9 @@ add_executable(railsim_tests
   statespace/state_space_model_test.cpp
   analysis/modal_analysis_test.cpp
   cli/cli_test.cpp
+  simbody/simbody_vehicle_test.cpp
 )
-target_link_libraries(railsim_tests PRIVATE railsim_core GTest::gtest_main)
+target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody GTest::gtest_main)
 target_include_directories(railsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(railsim_tests PRIVATE
   RAILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

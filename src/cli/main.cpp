@@ -11,10 +11,10 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: railsim COMMAND ...\n"
-    "  railsim modes MODEL [--modes N] [--csv FILE]\n"
-    "      natural frequencies, damping ratios and mode shapes of the state-space model;\n"
-    "      --modes N overrides the number of carbody bending modes (1-10),\n"
-    "      --csv FILE also writes the table as CSV\n";
+    "  railsim modes MODEL [--engine statespace|simbody] [--modes N] [--csv FILE]\n"
+    "      natural frequencies, damping ratios and mode shapes of the state-space model or of\n"
+    "      the numerically linearized Simbody model; --modes N overrides the number of carbody\n"
+    "      bending modes (1-10); --csv FILE also writes the table as CSV\n";
 
 }  // namespace
 

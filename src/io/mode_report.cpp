@@ -43,7 +43,8 @@ void writeModeTable(std::ostream& out, const std::vector<Mode>& modes,
   }
 
   out << "\nMode shapes (amplitude: displacement part of the eigenvector scaled to unit norm;\n"
-         "phase: degrees relative to the dominant coordinate, marked *; - where the amplitude is below 1e-6)\n";
+         "phase: degrees relative to the dominant coordinate, marked *; - where the amplitude is "
+         "below 1e-6)\n";
   out << std::left << std::setw(38) << "mode" << std::right;
   for (const Coordinate& c : free_coordinates) out << std::setw(15) << c.name;
   out << "\n";

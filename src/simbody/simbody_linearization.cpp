@@ -1,0 +1,100 @@
+#include "simbody/simbody_linearization.h"
+
+#include <vector>
+
+namespace railsim {
+namespace {
+
+// One entry of the Simbody state, and how to read its time derivative.
+struct Slot {
+  enum class Kind { kQ, kU, kZ } kind;
+  int index;  // global q or u index, or the force subsystem's z index
+};
+
+double& updValue(SimTK::State& state, const SimbodyVehicle& vehicle, const Slot& slot) {
+  switch (slot.kind) {
+    case Slot::Kind::kQ:
+      return state.updQ()[slot.index];
+    case Slot::Kind::kU:
+      return state.updU()[slot.index];
+    default:
+      return vehicle.getForces().updZ(state)[slot.index];
+  }
+}
+
+double getDerivative(const SimTK::State& state, const SimbodyVehicle& vehicle, const Slot& slot) {
+  switch (slot.kind) {
+    case Slot::Kind::kQ:
+      return state.getQDot()[slot.index];
+    case Slot::Kind::kU:
+      return state.getUDot()[slot.index];
+    default:
+      return vehicle.getForces().getZDot(state)[slot.index];
+  }
+}
+
+// The Simbody slots of v = {x_F'; x_F; y}, in the layout's order.
+std::vector<Slot> mapLayout(const SimbodyVehicle& vehicle, const StateSpaceModel& layout,
+                            const SimTK::State& state) {
+  const std::vector<Coordinate>& free = layout.getFreeCoordinates();
+  std::vector<Slot> velocities, positions;
+  int beam = -1, last_body = -1;
+  for (const Coordinate& c : free) {
+    switch (c.kind) {
+      case Coordinate::Kind::kBounce: {
+        const SimTK::MobilizedBody& m = vehicle.getBounceMobilizer(c.body);
+        positions.push_back({Slot::Kind::kQ, m.getFirstQIndex(state)});
+        velocities.push_back({Slot::Kind::kU, m.getFirstUIndex(state)});
+        break;
+      }
+      case Coordinate::Kind::kPitch: {
+        const SimTK::MobilizedBody& m = vehicle.getPitchMobilizer(c.body);
+        positions.push_back({Slot::Kind::kQ, m.getFirstQIndex(state)});
+        velocities.push_back({Slot::Kind::kU, m.getFirstUIndex(state)});
+        break;
+      }
+      case Coordinate::Kind::kBending: {
+        // Flexible bodies' modes come in description order, one block per body.
+        if (c.body != last_body) ++beam, last_body = c.body;
+        const ModalBeamImpl& b = vehicle.getBeam(beam);
+        positions.push_back({Slot::Kind::kZ, b.getFirstZIndex() + c.mode});
+        velocities.push_back({Slot::Kind::kZ, b.getFirstZIndex() + b.getNumModes() + c.mode});
+        break;
+      }
+      case Coordinate::Kind::kWheelsetBounce:
+        break;
+    }
+  }
+  std::vector<Slot> slots = velocities;
+  slots.insert(slots.end(), positions.begin(), positions.end());
+  for (int e : layout.getAirSpringElements()) {
+    const auto& air = dynamic_cast<const NishimuraAirSpringImpl&>(vehicle.getElement(e));
+    slots.push_back({Slot::Kind::kZ, air.getZIndex()});
+  }
+  return slots;
+}
+
+}  // namespace
+
+Eigen::MatrixXd calcSimbodyStateMatrix(const SimbodyVehicle& vehicle, const StateSpaceModel& layout,
+                                       double step) {
+  SimTK::State state = vehicle.getDefaultState();
+  vehicle.getSystem().realize(state, SimTK::Stage::Instance);
+  const std::vector<Slot> slots = mapLayout(vehicle, layout, state);
+  const int n = static_cast<int>(slots.size());
+  Eigen::MatrixXd a(n, n);
+  Eigen::VectorXd plus(n), minus(n);
+  for (int col = 0; col < n; ++col) {
+    for (double sign : {1.0, -1.0}) {
+      SimTK::State perturbed = state;
+      updValue(perturbed, vehicle, slots[col]) += sign * step;
+      vehicle.getSystem().realize(perturbed, SimTK::Stage::Acceleration);
+      Eigen::VectorXd& f = sign > 0 ? plus : minus;
+      for (int row = 0; row < n; ++row) f(row) = getDerivative(perturbed, vehicle, slots[row]);
+    }
+    a.col(col) = (plus - minus) / (2.0 * step);
+  }
+  return a;
+}
+
+}  // namespace railsim

@@ -1,0 +1,68 @@
+// The multibody vehicle on Simbody, built from the same VehicleDescription as the state-space
+// model. Free bodies get bounce (a Slider along the Ground vertical) and pitch (a Pin about the
+// lateral axis, positive nose-up) through a massless intermediate frame; wheelsets are Sliders
+// whose motion is prescribed by a WheelsetExcitation; suspension elements are Force::Custom
+// elements acting vertically between body points; each flexible body adds a modal force element
+// with its bending coordinates in z.
+//
+// Gravity is left out: all coordinates are measured from the static equilibrium, where the
+// preload of every spring balances the weight exactly as in the thesis's linear model; the
+// shipped models put every point at the centres' height, so preload would add no geometric
+// stiffness either.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/vehicle_description.h"
+#include "simbody/modal_beam.h"
+#include "simbody/simbody_include.h"
+#include "simbody/suspension_force.h"
+#include "track/wheelset_excitation.h"
+
+namespace railsim {
+
+class SimbodyVehicle {
+ public:
+  // `excitation` must outlive this object. Throws std::invalid_argument when the description has
+  // a body the vertical model cannot mobilize.
+  SimbodyVehicle(const VehicleDescription& vehicle, const WheelsetExcitation& excitation);
+  SimbodyVehicle(const SimbodyVehicle&) = delete;
+  SimbodyVehicle& operator=(const SimbodyVehicle&) = delete;
+
+  const SimTK::MultibodySystem& getSystem() const { return system_; }
+  SimTK::MultibodySystem& updSystem() { return system_; }
+  const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
+  const SimTK::GeneralForceSubsystem& getForces() const { return forces_; }
+
+  // The default state at equilibrium, realized to Stage::Model (topology realized once here).
+  const SimTK::State& getDefaultState() const { return default_state_; }
+
+  // One entry per description body: the mobilized body carrying its mass (-1 style invalid
+  // handles never occur: every body is mobilized).
+  const SimTK::MobilizedBody& getBody(int body) const { return bodies_[body]; }
+  // For free bodies the bounce slider (whose q is z) and the pitch pin (whose q is theta).
+  const SimTK::MobilizedBody& getBounceMobilizer(int body) const { return bounce_[body]; }
+  const SimTK::MobilizedBody& getPitchMobilizer(int body) const { return bodies_[body]; }
+  // Per description element, in order.
+  const SuspensionForceImpl& getElement(int element) const { return *elements_[element]; }
+  // Per description flexible body, in order.
+  const ModalBeamImpl& getBeam(int flexible) const { return *beams_[flexible]; }
+  int getNumElements() const { return static_cast<int>(elements_.size()); }
+
+ private:
+  AttachmentPoint makeEnd(const VehicleDescription& vehicle, const ElementEnd& end) const;
+
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  std::vector<SimTK::MobilizedBody> bodies_;
+  std::vector<SimTK::MobilizedBody> bounce_;
+  std::vector<int> flexible_of_body_;                 // index into beams_ or -1
+  std::vector<const SuspensionForceImpl*> elements_;  // owned by their Force::Custom handles
+  std::vector<ModalBeamImpl*> beams_;                 // owned by their Force::Custom handles
+  SimTK::State default_state_;
+};
+
+}  // namespace railsim

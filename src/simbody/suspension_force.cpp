@@ -1,0 +1,94 @@
+#include "simbody/suspension_force.h"
+
+namespace railsim {
+
+SuspensionForceImpl::SuspensionForceImpl(const SimTK::GeneralForceSubsystem& forces,
+                                         AttachmentPoint upper, AttachmentPoint lower,
+                                         double reference_elongation_m)
+    : forces_(forces),
+      upper_(std::move(upper)),
+      lower_(std::move(lower)),
+      reference_elongation_m_(reference_elongation_m) {}
+
+void SuspensionForceImpl::realizeTopology(SimTK::State& state) const {
+  output_index_ =
+      forces_.allocateCacheEntry(state, SimTK::Stage::Dynamics, new SimTK::Value<ElementOutput>());
+}
+
+double SuspensionForceImpl::calcElongation(const SimTK::State& state) const {
+  return upper_.calcHeight(state) - lower_.calcHeight(state) - reference_elongation_m_;
+}
+
+const ElementOutput& SuspensionForceImpl::getOutput(const SimTK::State& state) const {
+  return SimTK::Value<ElementOutput>::downcast(forces_.getCacheEntry(state, output_index_));
+}
+
+void SuspensionForceImpl::calcForce(const SimTK::State& state,
+                                    SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+  const double rate = upper_.calcVerticalVelocity(state) - lower_.calcVerticalVelocity(state);
+  const ElementOutput output = calcOutput(state, calcElongation(state), rate);
+  // Written during Stage::Dynamics, read from it on (getOutput, the modal beam).
+  SimTK::Value<ElementOutput>::updDowncast(forces_.updCacheEntry(state, output_index_)) = output;
+  upper_.applyVerticalForce(state, output.upper_force_N, body_forces);
+  lower_.applyVerticalForce(state, -output.upper_force_N, body_forces);
+}
+
+SpringDamperImpl::SpringDamperImpl(const SimTK::GeneralForceSubsystem& forces,
+                                   AttachmentPoint upper, AttachmentPoint lower,
+                                   double reference_elongation_m, double stiffness_N_per_m,
+                                   double damping_N_s_per_m)
+    : SuspensionForceImpl(forces, std::move(upper), std::move(lower), reference_elongation_m),
+      k_(stiffness_N_per_m),
+      c_(damping_N_s_per_m) {}
+
+ElementOutput SpringDamperImpl::calcOutput(const SimTK::State&, double elongation_m,
+                                           double elongation_rate_m_s) const {
+  return {elongation_m, elongation_rate_m_s, -k_ * elongation_m - c_ * elongation_rate_m_s,
+          c_ * elongation_rate_m_s * elongation_rate_m_s};
+}
+
+SimTK::Real SpringDamperImpl::calcPotentialEnergy(const SimTK::State& state) const {
+  const double dl = calcElongation(state);
+  return 0.5 * k_ * dl * dl;
+}
+
+NishimuraAirSpringImpl::NishimuraAirSpringImpl(
+    const SimTK::GeneralForceSubsystem& forces, AttachmentPoint upper, AttachmentPoint lower,
+    double reference_elongation_m, double stiffness_N_per_m, double upper_stiffness_N_per_m,
+    double lower_stiffness_N_per_m, double damping_N_s_per_m)
+    : SuspensionForceImpl(forces, std::move(upper), std::move(lower), reference_elongation_m),
+      k_(stiffness_N_per_m),
+      k_upper_(upper_stiffness_N_per_m),
+      k_lower_(lower_stiffness_N_per_m),
+      c_(damping_N_s_per_m) {}
+
+void NishimuraAirSpringImpl::realizeTopology(SimTK::State& state) const {
+  SuspensionForceImpl::realizeTopology(state);
+  z_index_ = getForces().allocateZ(state, SimTK::Vector(1, 0.0));
+}
+
+double NishimuraAirSpringImpl::calcYRate(double elongation_m, double y_m) const {
+  return (k_upper_ * (elongation_m - y_m) - k_lower_ * y_m) / c_;
+}
+
+ElementOutput NishimuraAirSpringImpl::calcOutput(const SimTK::State& state, double elongation_m,
+                                                 double elongation_rate_m_s) const {
+  const double y = getForces().getZ(state)[z_index_];
+  const double y_rate = calcYRate(elongation_m, y);
+  return {elongation_m, elongation_rate_m_s, -k_ * elongation_m - k_upper_ * (elongation_m - y),
+          c_ * y_rate * y_rate};
+}
+
+void NishimuraAirSpringImpl::realizeAcceleration(const SimTK::State& state) const {
+  const double y = getForces().getZ(state)[z_index_];
+  getForces().updZDot(state)[z_index_] = calcYRate(getOutput(state).elongation_m, y);
+}
+
+SimTK::Real NishimuraAirSpringImpl::calcPotentialEnergy(const SimTK::State& state) const {
+  const double dl = calcElongation(state);
+  const double y = getForces().getZ(state)[z_index_];
+  return 0.5 * (k_ * dl * dl + k_upper_ * (dl - y) * (dl - y) + k_lower_ * y * y);
+}
+
+}  // namespace railsim

@@ -1,0 +1,94 @@
+// Suspension elements as Simbody custom forces. Each acts along the Ground vertical between two
+// attachment points, the thesis's element (section 3.2): elongation dL = z_upper - z_lower minus
+// its value in the reference configuration, positive in tension.
+#pragma once
+
+#include "simbody/attachment_point.h"
+#include "simbody/simbody_include.h"
+
+namespace railsim {
+
+// What an element reports for output and energy checks, valid once the state is realized to
+// Stage::Dynamics.
+struct ElementOutput {
+  double elongation_m = 0.0;
+  double elongation_rate_m_s = 0.0;
+  double upper_force_N = 0.0;       // on the upper end, up; the lower end gets the opposite
+  double dissipated_power_W = 0.0;  // >= 0
+};
+
+// The shared part: end kinematics, applying the force to both ends, caching the output.
+// calcForce adds into the force arrays, as Simbody's contract asks.
+class SuspensionForceImpl : public SimTK::Force::Custom::Implementation {
+ public:
+  SuspensionForceImpl(const SimTK::GeneralForceSubsystem& forces, AttachmentPoint upper,
+                      AttachmentPoint lower, double reference_elongation_m);
+
+  const ElementOutput& getOutput(const SimTK::State& state) const;
+  const AttachmentPoint& getUpper() const { return upper_; }
+  const AttachmentPoint& getLower() const { return lower_; }
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
+                 SimTK::Vector& mobility_forces) const final;
+  void realizeTopology(SimTK::State& state) const override;
+
+ protected:
+  // The element law: force, dissipation from the elongation and its rate.
+  virtual ElementOutput calcOutput(const SimTK::State& state, double elongation_m,
+                                   double elongation_rate_m_s) const = 0;
+  double calcElongation(const SimTK::State& state) const;
+  const SimTK::GeneralForceSubsystem& getForces() const { return forces_; }
+
+ private:
+  const SimTK::GeneralForceSubsystem& forces_;
+  AttachmentPoint upper_, lower_;
+  double reference_elongation_m_;
+  mutable SimTK::CacheEntryIndex output_index_;
+};
+
+// Linear spring and damper in parallel: F_upper = -k dL - c dL'.
+class SpringDamperImpl : public SuspensionForceImpl {
+ public:
+  SpringDamperImpl(const SimTK::GeneralForceSubsystem& forces, AttachmentPoint upper,
+                   AttachmentPoint lower, double reference_elongation_m, double stiffness_N_per_m,
+                   double damping_N_s_per_m);
+  SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+
+ protected:
+  ElementOutput calcOutput(const SimTK::State& state, double elongation_m,
+                           double elongation_rate_m_s) const override;
+
+ private:
+  double k_, c_;
+};
+
+// The Nishimura air spring (thesis eq. 3.4.1-3.4.4): main spring k parallel to the upper spring
+// k_U in series with (lower spring k_L parallel to damper c). Its internal displacement y is a
+// Simbody z-variable with c y' = k_U (dL - y) - k_L y; F_upper = -k dL - k_U (dL - y).
+class NishimuraAirSpringImpl : public SuspensionForceImpl {
+ public:
+  NishimuraAirSpringImpl(const SimTK::GeneralForceSubsystem& forces, AttachmentPoint upper,
+                         AttachmentPoint lower, double reference_elongation_m,
+                         double stiffness_N_per_m, double upper_stiffness_N_per_m,
+                         double lower_stiffness_N_per_m, double damping_N_s_per_m);
+
+  // The state's y, in the force subsystem's z.
+  SimTK::ZIndex getZIndex() const { return z_index_; }
+
+  void realizeTopology(SimTK::State& state) const override;
+  void realizeAcceleration(const SimTK::State& state) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+
+ protected:
+  ElementOutput calcOutput(const SimTK::State& state, double elongation_m,
+                           double elongation_rate_m_s) const override;
+
+ private:
+  double calcYRate(double elongation_m, double y_m) const;
+
+  double k_, k_upper_, k_lower_, c_;
+  mutable SimTK::ZIndex z_index_;
+};
+
+}  // namespace railsim
