@@ -6,6 +6,10 @@ add_library(railsim_core STATIC
   model/xml_reader.cpp
   model/model_loader.cpp
   statespace/state_space_model.cpp
+  statespace/state_space_simulator.cpp
+  track/track_profile.cpp
+  analysis/time_history.cpp
+  analysis/output_channels.cpp
   analysis/modal_analysis.cpp
   io/atomic_file.cpp
   io/mode_report.cpp
@@ -22,6 +26,7 @@ add_library(railsim_simbody STATIC
   simbody/modal_beam.cpp
   simbody/simbody_vehicle.cpp
   simbody/simbody_linearization.cpp
+  simbody/simbody_simulator.cpp
 )
 target_link_libraries(railsim_simbody PUBLIC railsim_core ${Simbody_LIBRARIES})
 
@@ -29,6 +34,8 @@ add_executable(railsim
   cli/main.cpp
   cli/arguments.cpp
   cli/command_modes.cpp
+  cli/command_simulate.cpp
+  cli/track_options.cpp
 )
 target_link_libraries(railsim PRIVATE railsim_core railsim_simbody)
 # The command lands at build/railsim, where the README's commands call it.

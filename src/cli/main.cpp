@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> rest(words.begin() + 1, words.end());
   try {
     if (words[0] == "modes") return railsim::runModesCommand(rest, std::cout);
+    if (words[0] == "simulate") return railsim::runSimulateCommand(rest, std::cout);
     throw railsim::UsageError("unknown command \"" + words[0] + "\"");
   } catch (const railsim::UsageError& e) {
     std::cerr << "railsim: " << e.what() << "\n" << kUsage;

@@ -18,6 +18,13 @@ double AttachmentPoint::calcVerticalVelocity(const SimTK::State& state) const {
   return velocity;
 }
 
+double AttachmentPoint::calcVerticalAcceleration(const SimTK::State& state) const {
+  double acceleration = body_.findStationAccelerationInGround(state, station_B_)[SimTK::ZAxis];
+  for (size_t i = 0; i < shape_.size(); ++i)
+    acceleration += shape_[i] * beam_->getModalAcceleration(state, static_cast<int>(i));
+  return acceleration;
+}
+
 void AttachmentPoint::applyVerticalForce(const SimTK::State& state, double force_up_N,
                                          SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
   body_.applyForceToBodyPoint(state, station_B_, SimTK::Vec3(0, 0, force_up_N), body_forces);

@@ -22,6 +22,8 @@ class AttachmentPoint {
   double calcHeight(const SimTK::State& state) const;
   // Vertical velocity [m/s]; needs Stage::Velocity.
   double calcVerticalVelocity(const SimTK::State& state) const;
+  // Vertical acceleration [m/s^2]; needs Stage::Acceleration.
+  double calcVerticalAcceleration(const SimTK::State& state) const;
   // Adds a vertical force [N, up] at the point to the rigid body. The beam collects the modal part
   // itself from the element (ModalBeamImpl::addAttachment).
   void applyVerticalForce(const SimTK::State& state, double force_up_N,

@@ -22,6 +22,10 @@ double ModalBeamImpl::getModalVelocity(const SimTK::State& state, int mode) cons
   return forces_.getZ(state)[first_z_ + getNumModes() + mode];
 }
 
+double ModalBeamImpl::getModalAcceleration(const SimTK::State& state, int mode) const {
+  return forces_.getZDot(state)[first_z_ + getNumModes() + mode];
+}
+
 void ModalBeamImpl::addAttachment(const SuspensionForceImpl* element, bool upper_end,
                                   const std::vector<double>& shape) {
   attachments_.push_back({element, upper_end ? 1.0 : -1.0, shape});

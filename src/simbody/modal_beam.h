@@ -21,6 +21,8 @@ class ModalBeamImpl : public SimTK::Force::Custom::Implementation {
   int getNumModes() const { return static_cast<int>(mass_.size()); }
   double getModalPosition(const SimTK::State& state, int mode) const;
   double getModalVelocity(const SimTK::State& state, int mode) const;
+  // G_i''; needs Stage::Acceleration.
+  double getModalAcceleration(const SimTK::State& state, int mode) const;
   // z layout: [G_1..G_N, G_1'..G_N'] from this index on.
   SimTK::ZIndex getFirstZIndex() const { return first_z_; }
 

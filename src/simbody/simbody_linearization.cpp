@@ -38,7 +38,6 @@ std::vector<Slot> mapLayout(const SimbodyVehicle& vehicle, const StateSpaceModel
                             const SimTK::State& state) {
   const std::vector<Coordinate>& free = layout.getFreeCoordinates();
   std::vector<Slot> velocities, positions;
-  int beam = -1, last_body = -1;
   for (const Coordinate& c : free) {
     switch (c.kind) {
       case Coordinate::Kind::kBounce: {
@@ -54,9 +53,7 @@ std::vector<Slot> mapLayout(const SimbodyVehicle& vehicle, const StateSpaceModel
         break;
       }
       case Coordinate::Kind::kBending: {
-        // Flexible bodies' modes come in description order, one block per body.
-        if (c.body != last_body) ++beam, last_body = c.body;
-        const ModalBeamImpl& b = vehicle.getBeam(beam);
+        const ModalBeamImpl& b = vehicle.getBeamOfBody(c.body);
         positions.push_back({Slot::Kind::kZ, b.getFirstZIndex() + c.mode});
         velocities.push_back({Slot::Kind::kZ, b.getFirstZIndex() + b.getNumModes() + c.mode});
         break;

@@ -49,6 +49,8 @@ class SimbodyVehicle {
   const SuspensionForceImpl& getElement(int element) const { return *elements_[element]; }
   // Per description flexible body, in order.
   const ModalBeamImpl& getBeam(int flexible) const { return *beams_[flexible]; }
+  // The beam of a flexible description body.
+  const ModalBeamImpl& getBeamOfBody(int body) const { return *beams_[flexible_of_body_[body]]; }
   int getNumElements() const { return static_cast<int>(elements_.size()); }
 
  private:

@@ -92,6 +92,7 @@ void StateSpaceModel::assemble(const VehicleDescription& vehicle) {
   n2_ = Eigen::MatrixXd::Zero(n_y, n_x);
   n3_ = Eigen::MatrixXd::Zero(n_y, n_y);
   elongation_jacobian_ = Eigen::MatrixXd::Zero(n_elements, n_x);
+  end_jacobians_ = Eigen::MatrixXd::Zero(2 * n_elements, n_x);
 
   // Rigid-body inertia M_d (3.3.4); wheelsets carry none, their motion is imposed.
   for (size_t b = 0; b < vehicle.bodies.size(); ++b) {
@@ -120,6 +121,7 @@ void StateSpaceModel::assemble(const VehicleDescription& vehicle) {
     Eigen::MatrixXd lambda_ds(2, n_x);
     lambda_ds.row(0) = calcPointJacobian(vehicle, element.upper);
     lambda_ds.row(1) = calcPointJacobian(vehicle, element.lower);
+    end_jacobians_.middleRows(2 * e, 2) = lambda_ds;
     const Eigen::RowVectorXd lambda = lambda_ds.row(0) - lambda_ds.row(1);
     elongation_jacobian_.row(e) = lambda;
     const Eigen::MatrixXd ltl = lambda.transpose() * lambda;

@@ -46,6 +46,10 @@ class StateSpaceModel {
   // Over the full x = {x_C; x_F}: one row per element, dL = Lambda x (+ Lambda_y y for the upper
   // spring of an air spring), Tables 3.3, 3.4, 3.14.
   const Eigen::MatrixXd& getElongationJacobian() const { return elongation_jacobian_; }
+  // Vertical displacement of an element end as a row over x (Table 3.9 / 3.13 rows).
+  Eigen::RowVectorXd getEndJacobian(int element, bool upper) const {
+    return end_jacobians_.row(2 * element + (upper ? 0 : 1));
+  }
   const Eigen::MatrixXd& getMassMatrix() const { return mass_; }
   const Eigen::MatrixXd& getDampingMatrix() const { return damping_; }
   const Eigen::MatrixXd& getStiffnessMatrix() const { return stiffness_; }
@@ -77,6 +81,7 @@ class StateSpaceModel {
   std::vector<std::vector<int>> bending_index_;  // per flexible body, per mode, into x
 
   Eigen::MatrixXd elongation_jacobian_;
+  Eigen::MatrixXd end_jacobians_;  // rows 2e (upper end of element e) and 2e + 1 (lower end)
   Eigen::MatrixXd mass_, damping_, stiffness_;
   Eigen::MatrixXd q_y_;           // n_x by n_y, air-spring states into the forces
   Eigen::MatrixXd q_u_;           // n_x by n_u, controlled forces into the forces (3.3.15)

@@ -1,0 +1,22 @@
+// Named channels sampled at common times: what both engines' simulations return.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace railsim {
+
+struct TimeHistory {
+  std::vector<std::string> names;              // names[0] is "time_s"
+  std::vector<std::vector<double>> columns;    // columns[c][k]: channel c at sample k
+
+  // Index of the channel `name`, or -1.
+  int findChannel(const std::string& name) const;
+  size_t getNumSamples() const { return columns.empty() ? 0 : columns[0].size(); }
+  void appendSample(const std::vector<double>& values);
+};
+
+// Header line of names, then one line per sample.
+std::string formatTimeHistoryCsv(const TimeHistory& history);
+
+}  // namespace railsim

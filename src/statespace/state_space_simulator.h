@@ -1,0 +1,52 @@
+// Time-domain integration of the state-space model v' = A v + B_C u_C, u_C = {z_C'; z_C}.
+//
+// Exact discretisation: over each step the input is the cubic Hermite interpolant of u_C and u_C'
+// (the track gives z, z', z'' of every wheelset), and
+//   v_{k+1} = e^{A h} v_k + sum_j G_j c_j,   G_j = int_0^h e^{A(h-s)} B_C (s/h)^j ds,
+// with the G_j from one matrix exponential of an augmented matrix. The only approximation is the
+// input's interpolation, O(h^4); the linear dynamics are integrated exactly at any step.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "analysis/output_channels.h"
+#include "analysis/simulation_options.h"
+#include "analysis/time_history.h"
+#include "model/vehicle_description.h"
+#include "statespace/state_space_model.h"
+#include "track/wheelset_excitation.h"
+
+namespace railsim {
+
+class StateSpaceSimulator {
+ public:
+  // `model` and `vehicle` must outlive the simulator. Throws std::invalid_argument for a step that
+  // is not positive.
+  StateSpaceSimulator(const StateSpaceModel& model, const VehicleDescription& vehicle,
+                      double step_s);
+
+  // From equilibrium (v = 0) over options.duration_s, one sample per step; the channels of
+  // makeChannelNames(). options.output_interval_s must equal the step given here.
+  TimeHistory simulate(const WheelsetExcitation& excitation, const SimulationOptions& options) const;
+
+  // One step from v with the inputs at both ends; exposed for benchmarks and tests.
+  Eigen::VectorXd step(const Eigen::VectorXd& v, const Eigen::VectorXd& w) const {
+    return phi_ * v + gamma_ * w;
+  }
+
+ private:
+  // u_C and h u_C' at time t, stacked: the half of w that belongs to one end of a step.
+  void calcInput(const WheelsetExcitation& excitation, double t, Eigen::Ref<Eigen::VectorXd> u,
+                 Eigen::Ref<Eigen::VectorXd> h_udot) const;
+  void record(const Eigen::VectorXd& v, const WheelsetExcitation& excitation, double t,
+              TimeHistory& history) const;
+
+  const StateSpaceModel& model_;
+  const VehicleDescription& vehicle_;
+  double step_s_;
+  std::vector<SupportPoint> support_points_;
+  Eigen::MatrixXd phi_;    // e^{A h}
+  Eigen::MatrixXd gamma_;  // n_v by 4 n_u, acting on w = [u_k; h u_k'; u_{k+1}; h u_{k+1}']
+};
+
+}  // namespace railsim

@@ -1,0 +1,58 @@
+#include "track/track_profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace railsim {
+
+HarmonicProfile::HarmonicProfile(double wavelength_m, double amplitude_m)
+    : wave_number_rad_m_(2.0 * M_PI / wavelength_m), amplitude_m_(amplitude_m) {
+  if (!(wavelength_m > 0.0)) throw std::invalid_argument("wavelength must be > 0");
+}
+
+ProfilePoint HarmonicProfile::calcAt(double s_m) const {
+  const double k = wave_number_rad_m_, phase = k * s_m;
+  return {amplitude_m_ * std::sin(phase), amplitude_m_ * k * std::cos(phase),
+          -amplitude_m_ * k * k * std::sin(phase)};
+}
+
+StepProfile::StepProfile(double height_m, double ramp_length_m, double start_m)
+    : height_m_(height_m), ramp_length_m_(ramp_length_m), start_m_(start_m) {
+  if (!(ramp_length_m > 0.0)) throw std::invalid_argument("step ramp length must be > 0");
+}
+
+ProfilePoint StepProfile::calcAt(double s_m) const {
+  const double x = s_m - start_m_;
+  if (x <= 0.0) return {};
+  if (x >= ramp_length_m_) return {height_m_, 0.0, 0.0};
+  const double l = ramp_length_m_, u = x / l, u2 = u * u;
+  return {height_m_ * u2 * u * (10.0 - 15.0 * u + 6.0 * u2),
+          height_m_ / l * 30.0 * u2 * (1.0 - 2.0 * u + u2),
+          height_m_ / (l * l) * 60.0 * u * (1.0 - 3.0 * u + 2.0 * u2)};
+}
+
+std::vector<double> calcWheelsetOffsets(const VehicleDescription& vehicle) {
+  std::vector<double> x;
+  for (const Body& body : vehicle.bodies)
+    if (body.role == BodyRole::kWheelset) x.push_back(body.com_position_m[0]);
+  if (x.empty()) return x;
+  const double rear = *std::min_element(x.begin(), x.end());
+  for (double& p : x) p -= rear;
+  return x;
+}
+
+ProfileExcitation::ProfileExcitation(std::shared_ptr<const TrackProfile> profile,
+                                     double speed_m_s, std::vector<double> offsets_m,
+                                     double front_start_m)
+    : profile_(std::move(profile)), speed_m_s_(speed_m_s) {
+  const double front = offsets_m.empty() ? 0.0 : *std::max_element(offsets_m.begin(), offsets_m.end());
+  for (double p : offsets_m) start_m_.push_back(front_start_m - (front - p));
+}
+
+WheelsetMotion ProfileExcitation::calcMotion(int wheelset, double time_s) const {
+  const ProfilePoint p = profile_->calcAt(start_m_[wheelset] + speed_m_s_ * time_s);
+  return {p.z_m, speed_m_s_ * p.slope, speed_m_s_ * speed_m_s_ * p.curvature_per_m};
+}
+
+}  // namespace railsim

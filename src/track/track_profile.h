@@ -1,0 +1,66 @@
+// Vertical track irregularity as a function of distance along the track, and the wheelset
+// excitation it produces at a given speed: each wheelset sees the profile at its own distance
+// ahead of the rear one (thesis eq. 3.3.10), with z' = v dz/ds and z'' = v^2 d2z/ds2.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "model/vehicle_description.h"
+#include "track/wheelset_excitation.h"
+
+namespace railsim {
+
+struct ProfilePoint {
+  double z_m = 0.0;
+  double slope = 0.0;            // dz/ds
+  double curvature_per_m = 0.0;  // d2z/ds2
+};
+
+class TrackProfile {
+ public:
+  virtual ~TrackProfile() = default;
+  virtual ProfilePoint calcAt(double s_m) const = 0;
+};
+
+// z = amplitude sin(2 pi s / wavelength).
+class HarmonicProfile : public TrackProfile {
+ public:
+  HarmonicProfile(double wavelength_m, double amplitude_m);
+  ProfilePoint calcAt(double s_m) const override;
+
+ private:
+  double wave_number_rad_m_, amplitude_m_;
+};
+
+// A rise of `height` starting at distance `start`, smoothed over `ramp_length` by the quintic
+// smoothstep z = h (10 x^3 - 15 x^4 + 6 x^5), x = (s - start) / l: displacement, velocity and
+// acceleration are continuous, so every engine sees a well-defined, finite excitation.
+class StepProfile : public TrackProfile {
+ public:
+  StepProfile(double height_m, double ramp_length_m, double start_m);
+  ProfilePoint calcAt(double s_m) const override;
+
+ private:
+  double height_m_, ramp_length_m_, start_m_;
+};
+
+// Distance of each wheelset (in the model's constrained-coordinate order) ahead of the rearmost
+// one: 0, 2b, 2a, 2(a+b) for the thesis's vehicles.
+std::vector<double> calcWheelsetOffsets(const VehicleDescription& vehicle);
+
+// The front wheelset is at distance `front_start` of the profile at t = 0; wheelset k is at
+// s = front_start - (p_front - p_k) + v t.
+class ProfileExcitation : public WheelsetExcitation {
+ public:
+  ProfileExcitation(std::shared_ptr<const TrackProfile> profile, double speed_m_s,
+                    std::vector<double> offsets_m, double front_start_m = 0.0);
+  WheelsetMotion calcMotion(int wheelset, double time_s) const override;
+
+ private:
+  std::shared_ptr<const TrackProfile> profile_;
+  double speed_m_s_;
+  std::vector<double> start_m_;  // per wheelset, distance at t = 0
+};
+
+}  // namespace railsim
