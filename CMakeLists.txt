@@ -24,9 +24,11 @@ find_package(tinyxml2 REQUIRED)
 find_package(console_bridge REQUIRED)
 find_package(Simbody REQUIRED)
 find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
 
 enable_testing()
 
 add_subdirectory(src)
 add_subdirectory(tests)
 add_subdirectory(examples)
+add_subdirectory(benchmarks)

@@ -2,7 +2,8 @@
 // compared column by column:
 //   time_s; each wheelset's input "<wheelset>.z"; each free coordinate "<coord>" and its
 //   acceleration "<coord>.acc"; each support point (an element end on a flexible body)
-//   "<element>.<upper|lower>.z" and ".acc"; each element's force on its upper end "<element>.force".
+//   "<element>.<upper|lower>.z" and ".acc"; each element's force on its upper end
+//   "<element>.force".
 #pragma once
 
 #include <string>

@@ -13,7 +13,7 @@ struct SimulationOptions {
   // error allowed per step is about accuracy * amplitude_scale_m on every displacement (and the
   // same over 1 s on every velocity). Simbody's default unit weights would measure it against 1 m,
   // far above the millimetres of track irregularity.
-  double accuracy = 1e-6;
+  double accuracy = 1e-4;
   double amplitude_scale_m = 1e-3;
 };
 

@@ -7,8 +7,8 @@
 namespace railsim {
 
 struct TimeHistory {
-  std::vector<std::string> names;              // names[0] is "time_s"
-  std::vector<std::vector<double>> columns;    // columns[c][k]: channel c at sample k
+  std::vector<std::string> names;            // names[0] is "time_s"
+  std::vector<std::vector<double>> columns;  // columns[c][k]: channel c at sample k
 
   // Index of the channel `name`, or -1.
   int findChannel(const std::string& name) const;

@@ -27,8 +27,12 @@ std::unique_ptr<ProfileExcitation> makeExcitation(const Arguments& args,
     // The front wheelset reaches the start of the ramp after 0.1 s.
     profile = std::make_shared<StepProfile>(getPositive(args, "--height", 0.01),
                                             getPositive(args, "--ramp", 1.0), 0.1 * speed_m_s);
+  } else if (input == "sines") {
+    // 24 sines from 55.6 m to 0.463 m: 0.5-60 Hz at 100 km/h; amplitude of the longest.
+    profile = std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
+        100.0 / 3.6 / 0.5, 100.0 / 3.6 / 60.0, 24, getPositive(args, "--amplitude", 2e-3)));
   } else {
-    throw UsageError("--input expects harmonic or step, got \"" + input + "\"");
+    throw UsageError("--input expects harmonic, step or sines, got \"" + input + "\"");
   }
   return std::make_unique<ProfileExcitation>(profile, speed_m_s, calcWheelsetOffsets(vehicle));
 }

@@ -1,10 +1,11 @@
 // Time-domain simulation of the Simbody vehicle with Simbody's error-controlled Runge-Kutta-Merson
 // integrator, recording the channels of makeChannelNames() at the output interval. The integrator
-// takes the steps its accuracy needs; each sample is a cubic Hermite interpolation of the state
-// between the surrounding step ends (from their states and derivatives), with the track input
-// re-prescribed exactly, realized to accelerations. For a fourth-order method the interpolation
-// error stays of the order of the step's own error.
+// takes the steps its accuracy needs; the channels are evaluated at the step ends (where the
+// integrator has realized the state anyway) and resampled to the output times by cubic Lagrange
+// interpolation through the four surrounding step ends, the same order as the method's own error.
 #pragma once
+
+#include <functional>
 
 #include "analysis/simulation_options.h"
 #include "analysis/time_history.h"
@@ -15,7 +16,9 @@
 namespace railsim {
 
 // Starts from equilibrium at t = 0. `layout` names the channels and orders the coordinates.
+// `on_step`, when given, sees every step end's state, realized to Stage::Acceleration.
 TimeHistory simulateSimbody(const SimbodyVehicle& vehicle, const VehicleDescription& description,
-                            const StateSpaceModel& layout, const SimulationOptions& options);
+                            const StateSpaceModel& layout, const SimulationOptions& options,
+                            const std::function<void(const SimTK::State&)>& on_step = {});
 
 }  // namespace railsim

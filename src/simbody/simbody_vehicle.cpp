@@ -1,5 +1,6 @@
 #include "simbody/simbody_vehicle.h"
 
+#include <limits>
 #include <stdexcept>
 
 #include "model/free_free_beam.h"
@@ -29,19 +30,27 @@ class WheelsetMotionImpl : public SimTK::Motion::Custom::Implementation {
     return SimTK::Motion::Position;
   }
   void calcPrescribedPosition(const SimTK::State& s, int, SimTK::Real* q) const override {
-    *q = excitation_.calcMotion(wheelset_, s.getTime()).z_m;
+    *q = calcMotion(s.getTime()).z_m;
   }
   void calcPrescribedPositionDot(const SimTK::State& s, int, SimTK::Real* qdot) const override {
-    *qdot = excitation_.calcMotion(wheelset_, s.getTime()).zdot_m_s;
+    *qdot = calcMotion(s.getTime()).zdot_m_s;
   }
   void calcPrescribedPositionDotDot(const SimTK::State& s, int,
                                     SimTK::Real* qdotdot) const override {
-    *qdotdot = excitation_.calcMotion(wheelset_, s.getTime()).zddot_m_s2;
+    *qdotdot = calcMotion(s.getTime()).zddot_m_s2;
   }
 
  private:
+  // Simbody asks for q, q' and q'' separately at one time; the track gives all three at once.
+  const WheelsetMotion& calcMotion(double t) const {
+    if (t != cached_time_) cached_motion_ = excitation_.calcMotion(wheelset_, t), cached_time_ = t;
+    return cached_motion_;
+  }
+
   const WheelsetExcitation& excitation_;
   int wheelset_;
+  mutable double cached_time_ = std::numeric_limits<double>::quiet_NaN();
+  mutable WheelsetMotion cached_motion_;
 };
 
 // Wheelset inertia does not enter (its motion is imposed), but Simbody needs mass on a terminal
@@ -69,6 +78,7 @@ SimbodyVehicle::SimbodyVehicle(const VehicleDescription& vehicle,
           Transform(kVerticalX));
       SimTK::Motion::Custom(slider, new WheelsetMotionImpl(excitation, wheelset_index++));
       bodies_[b] = slider;
+      wheelsets_.push_back(slider);
       continue;
     }
     SimTK::MobilizedBody::Slider bounce(matter_.Ground(), at_com, SimTK::Body::Massless(),
@@ -119,9 +129,34 @@ SimbodyVehicle::SimbodyVehicle(const VehicleDescription& vehicle,
                                                                 points[k]->getShape());
   }
 
+  // Power bookkeeping: the element ends that sit on wheelsets, every damper.
+  std::vector<EnergyMonitorImpl::WheelsetEnd> wheelset_ends;
+  for (size_t e = 0; e < vehicle.elements.size(); ++e) {
+    if (vehicle.bodies[vehicle.elements[e].upper.body].role == BodyRole::kWheelset)
+      wheelset_ends.push_back({elements_[e], true});
+    if (vehicle.bodies[vehicle.elements[e].lower.body].role == BodyRole::kWheelset)
+      wheelset_ends.push_back({elements_[e], false});
+  }
+  auto* energy =
+      new EnergyMonitorImpl(forces_, elements_, wheelset_ends,
+                            std::vector<const ModalBeamImpl*>(beams_.begin(), beams_.end()));
+  SimTK::Force::Custom(forces_, energy);  // takes ownership
+  energy_ = energy;
+
   system_.setUseUniformBackground(true);
   default_state_ = system_.realizeTopology();
   system_.realizeModel(default_state_);
+}
+
+double SimbodyVehicle::calcStoredEnergy(const SimTK::State& state) const {
+  // Wheelsets slide along the vertical only: their kinetic energy is m v^2 / 2, taken out.
+  double energy = system_.calcKineticEnergy(state) + system_.calcPotentialEnergy(state);
+  for (const SimTK::MobilizedBody& w : wheelsets_) {
+    const double v = w.getOneU(state, 0);
+    energy -= 0.5 * w.getBodyMass(state) * v * v;
+  }
+  for (const ModalBeamImpl* beam : beams_) energy += beam->calcKineticEnergy(state);
+  return energy;
 }
 
 AttachmentPoint SimbodyVehicle::makeEnd(const VehicleDescription& vehicle,

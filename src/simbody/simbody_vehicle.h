@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "model/vehicle_description.h"
+#include "simbody/energy_monitor.h"
 #include "simbody/modal_beam.h"
 #include "simbody/simbody_include.h"
 #include "simbody/suspension_force.h"
@@ -52,6 +53,10 @@ class SimbodyVehicle {
   // The beam of a flexible description body.
   const ModalBeamImpl& getBeamOfBody(int body) const { return *beams_[flexible_of_body_[body]]; }
   int getNumElements() const { return static_cast<int>(elements_.size()); }
+  const EnergyMonitorImpl& getEnergyMonitor() const { return *energy_; }
+  // Stored energy: kinetic energy of the free bodies and the modes, potential energy of the
+  // springs and modes [J]; needs Stage::Velocity (the modes' part reads z).
+  double calcStoredEnergy(const SimTK::State& state) const;
 
  private:
   AttachmentPoint makeEnd(const VehicleDescription& vehicle, const ElementEnd& end) const;
@@ -64,6 +69,8 @@ class SimbodyVehicle {
   std::vector<int> flexible_of_body_;                 // index into beams_ or -1
   std::vector<const SuspensionForceImpl*> elements_;  // owned by their Force::Custom handles
   std::vector<ModalBeamImpl*> beams_;                 // owned by their Force::Custom handles
+  const EnergyMonitorImpl* energy_ = nullptr;         // owned by its Force::Custom handle
+  std::vector<SimTK::MobilizedBody> wheelsets_;
   SimTK::State default_state_;
 };
 

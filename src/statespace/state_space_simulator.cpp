@@ -5,7 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 namespace railsim {
 
 StateSpaceSimulator::StateSpaceSimulator(const StateSpaceModel& model,
@@ -25,8 +24,7 @@ StateSpaceSimulator::StateSpaceSimulator(const StateSpaceModel& model,
   Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + 4 * m, n + 4 * m);
   augmented.topLeftCorner(n, n) = a * step_s;
   augmented.block(0, n, n, m) = b * step_s;
-  for (int j = 0; j < 3; ++j)
-    augmented.block(n + j * m, n + (j + 1) * m, m, m).setIdentity();
+  for (int j = 0; j < 3; ++j) augmented.block(n + j * m, n + (j + 1) * m, m, m).setIdentity();
   const Eigen::MatrixXd exponential = augmented.exp();
   phi_ = exponential.topLeftCorner(n, n);
   Eigen::MatrixXd g[4];
@@ -112,7 +110,8 @@ void StateSpaceSimulator::record(const Eigen::VectorXd& v, const WheelsetExcitat
       sample.push_back(-element.stiffness_N_per_m * dl - element.damping_N_s_per_m * dl_rate);
     } else {
       const double y = v(model_.airSpringOffset() + air++);
-      sample.push_back(-element.stiffness_N_per_m * dl - element.upper_stiffness_N_per_m * (dl - y));
+      sample.push_back(-element.stiffness_N_per_m * dl -
+                       element.upper_stiffness_N_per_m * (dl - y));
     }
   }
   history.appendSample(sample);

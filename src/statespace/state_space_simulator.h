@@ -27,7 +27,8 @@ class StateSpaceSimulator {
 
   // From equilibrium (v = 0) over options.duration_s, one sample per step; the channels of
   // makeChannelNames(). options.output_interval_s must equal the step given here.
-  TimeHistory simulate(const WheelsetExcitation& excitation, const SimulationOptions& options) const;
+  TimeHistory simulate(const WheelsetExcitation& excitation,
+                       const SimulationOptions& options) const;
 
   // One step from v with the inputs at both ends; exposed for benchmarks and tests.
   Eigen::VectorXd step(const Eigen::VectorXd& v, const Eigen::VectorXd& w) const {

@@ -17,6 +17,36 @@ ProfilePoint HarmonicProfile::calcAt(double s_m) const {
           -amplitude_m_ * k * k * std::sin(phase)};
 }
 
+SumOfSinesProfile::SumOfSinesProfile(std::vector<Component> components)
+    : components_(std::move(components)) {
+  for (const Component& c : components_)
+    if (!(c.wavelength_m > 0.0)) throw std::invalid_argument("wavelength must be > 0");
+}
+
+SumOfSinesProfile SumOfSinesProfile::makeBroadband(double longest_m, double shortest_m, int count,
+                                                   double amplitude_m) {
+  std::vector<Component> components;
+  for (int k = 0; k < count; ++k) {
+    const double fraction = count > 1 ? static_cast<double>(k) / (count - 1) : 0.0;
+    const double wavelength = longest_m * std::pow(shortest_m / longest_m, fraction);
+    // Golden-angle phases: spread, reproducible, no random generator needed.
+    components.push_back({wavelength, amplitude_m * wavelength / longest_m, 2.399963 * k});
+  }
+  return SumOfSinesProfile(std::move(components));
+}
+
+ProfilePoint SumOfSinesProfile::calcAt(double s_m) const {
+  ProfilePoint p;
+  for (const Component& c : components_) {
+    const double k = 2.0 * M_PI / c.wavelength_m, phase = k * s_m + c.phase_rad;
+    const double sine = std::sin(phase), cosine = std::cos(phase);
+    p.z_m += c.amplitude_m * sine;
+    p.slope += c.amplitude_m * k * cosine;
+    p.curvature_per_m -= c.amplitude_m * k * k * sine;
+  }
+  return p;
+}
+
 StepProfile::StepProfile(double height_m, double ramp_length_m, double start_m)
     : height_m_(height_m), ramp_length_m_(ramp_length_m), start_m_(start_m) {
   if (!(ramp_length_m > 0.0)) throw std::invalid_argument("step ramp length must be > 0");
@@ -42,11 +72,11 @@ std::vector<double> calcWheelsetOffsets(const VehicleDescription& vehicle) {
   return x;
 }
 
-ProfileExcitation::ProfileExcitation(std::shared_ptr<const TrackProfile> profile,
-                                     double speed_m_s, std::vector<double> offsets_m,
-                                     double front_start_m)
+ProfileExcitation::ProfileExcitation(std::shared_ptr<const TrackProfile> profile, double speed_m_s,
+                                     std::vector<double> offsets_m, double front_start_m)
     : profile_(std::move(profile)), speed_m_s_(speed_m_s) {
-  const double front = offsets_m.empty() ? 0.0 : *std::max_element(offsets_m.begin(), offsets_m.end());
+  const double front =
+      offsets_m.empty() ? 0.0 : *std::max_element(offsets_m.begin(), offsets_m.end());
   for (double p : offsets_m) start_m_.push_back(front_start_m - (front - p));
 }
 

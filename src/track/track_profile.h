@@ -33,6 +33,25 @@ class HarmonicProfile : public TrackProfile {
   double wave_number_rad_m_, amplitude_m_;
 };
 
+// A sum of sines, z = sum_k a_k sin(2 pi s / lambda_k + phi_k): a broadband but deterministic
+// input (benchmarks, engine comparisons) until the standard random spectra arrive.
+class SumOfSinesProfile : public TrackProfile {
+ public:
+  struct Component {
+    double wavelength_m, amplitude_m, phase_rad;
+  };
+  explicit SumOfSinesProfile(std::vector<Component> components);
+  // `count` components with wavelengths spaced logarithmically from `longest` to `shortest`,
+  // amplitudes proportional to the wavelength (a falling spectrum, as real track has) scaled so the
+  // largest is `amplitude`, and phases from a fixed sequence.
+  static SumOfSinesProfile makeBroadband(double longest_m, double shortest_m, int count,
+                                         double amplitude_m);
+  ProfilePoint calcAt(double s_m) const override;
+
+ private:
+  std::vector<Component> components_;
+};
+
 // A rise of `height` starting at distance `start`, smoothed over `ramp_length` by the quintic
 // smoothstep z = h (10 x^3 - 15 x^4 + 6 x^5), x = (s - start) / l: displacement, velocity and
 // acceleration are continuous, so every engine sees a well-defined, finite excitation.

@@ -8,8 +8,10 @@
 
 #include "model/model_loader.h"
 #include "simbody/simbody_linearization.h"
+#include "simbody/simbody_simulator.h"
 #include "statespace/state_space_model.h"
 #include "support/test_paths.h"
+#include "track/track_profile.h"
 #include "track/wheelset_excitation.h"
 
 namespace railsim {
@@ -108,6 +110,51 @@ TEST_F(SimbodyConfig1, DampersDissipate) {
     EXPECT_GT(out.dissipated_power_W, 0.0);
     EXPECT_LT(out.upper_force_N * out.elongation_rate_m_s, 0.0);
   }
+}
+
+}  // namespace
+}  // namespace railsim
+
+namespace railsim {
+namespace {
+
+// Work put in by the wheelsets equals the change of stored energy plus what the dampers
+// dissipated, at every step end, to 1e-6 of the work.
+void expectEnergyBalance(const std::string& file) {
+  const VehicleDescription v = loadVehicle(test::sourcePath(file));
+  const StateSpaceModel layout(v);
+  const auto profile =
+      std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(55.6, 0.463, 24, 2e-3));
+  const ProfileExcitation track(profile, 100 / 3.6, calcWheelsetOffsets(v));
+  const SimbodyVehicle simbody(v, track);
+  SimulationOptions options;
+  options.duration_s = 2.0;
+  options.accuracy = 1e-8;
+  SimTK::State start = simbody.getDefaultState();
+  simbody.getSystem().prescribe(start);  // the track is not at zero at t = 0
+  simbody.getSystem().realize(start, SimTK::Stage::Acceleration);
+  const double initial = simbody.calcStoredEnergy(start);
+  double worst = 0.0, largest_work = 0.0;
+  int steps = 0;
+  simulateSimbody(simbody, v, layout, options, [&](const SimTK::State& s) {
+    const EnergyMonitorImpl& monitor = simbody.getEnergyMonitor();
+    const double work = monitor.getInputWork(s);
+    const double balance =
+        work - (simbody.calcStoredEnergy(s) - initial) - monitor.getDissipatedEnergy(s);
+    largest_work = std::max(largest_work, std::abs(work));
+    worst = std::max(worst, std::abs(balance));
+    ++steps;
+  });
+  EXPECT_GT(steps, 100);
+  EXPECT_GT(largest_work, 1.0);  // joules: the track really did work
+  EXPECT_LT(worst, 1e-6 * largest_work);
+}
+
+TEST(EnergyBalance, Config1) {
+  expectEnergyBalance("models/config1.urdf");
+}
+TEST(EnergyBalance, Config2) {
+  expectEnergyBalance("models/config2.urdf");
 }
 
 }  // namespace

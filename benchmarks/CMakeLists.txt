@@ -1,0 +1,5 @@
+# Google Benchmark target: wall time per simulated second of both engines (not run by ctest).
+#   cmake --build build --target railsim_benchmarks && build/benchmarks/railsim_benchmarks
+add_executable(railsim_benchmarks simulation_benchmark.cpp)
+target_link_libraries(railsim_benchmarks PRIVATE railsim_core railsim_simbody benchmark::benchmark)
+target_compile_definitions(railsim_benchmarks PRIVATE RAILSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,102 @@
+// Wall time per simulated second of the passive simulations, both engines, both shipped vehicles,
+// a harmonic input and a broadband sum of sines up to 60 Hz, at 100 km/h. The counter
+// "realtime_factor" is simulated seconds per wall-clock second. Also: the cost of one Simbody
+// realization and one state-space step, to say where the time goes.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "model/model_loader.h"
+#include "simbody/simbody_simulator.h"
+#include "simbody/simbody_vehicle.h"
+#include "statespace/state_space_model.h"
+#include "statespace/state_space_simulator.h"
+#include "track/track_profile.h"
+
+namespace railsim {
+namespace {
+
+constexpr double kSpeed_m_s = 100.0 / 3.6;
+constexpr double kDuration_s = 2.0;
+
+std::string modelPath(int config) {
+  return std::string(RAILSIM_SOURCE_DIR) + "/models/config" + std::to_string(config) + ".urdf";
+}
+
+// Input 0: harmonic, wavelength 10.86 m (2.56 Hz at 100 km/h). Input 1: 24 sines from 55 m to
+// 0.46 m (0.5-60 Hz at 100 km/h).
+std::unique_ptr<ProfileExcitation> makeInput(int input, const VehicleDescription& vehicle) {
+  std::shared_ptr<const TrackProfile> profile;
+  if (input == 0)
+    profile = std::make_shared<HarmonicProfile>(10.86, 1e-3);
+  else
+    profile = std::make_shared<SumOfSinesProfile>(
+        SumOfSinesProfile::makeBroadband(kSpeed_m_s / 0.5, kSpeed_m_s / 60.0, 24, 2e-3));
+  return std::make_unique<ProfileExcitation>(profile, kSpeed_m_s, calcWheelsetOffsets(vehicle));
+}
+
+void setLabel(benchmark::State& state) {
+  state.SetLabel("config" + std::to_string(state.range(0)) +
+                 (state.range(1) == 0 ? " harmonic" : " sines-0.5-60Hz"));
+}
+
+void BM_StateSpace(benchmark::State& state) {
+  const VehicleDescription vehicle = loadVehicle(modelPath(state.range(0)));
+  const StateSpaceModel model(vehicle);
+  const auto input = makeInput(state.range(1), vehicle);
+  const SimulationOptions options{kDuration_s, 1e-3};
+  const StateSpaceSimulator simulator(model, vehicle, options.output_interval_s);
+  for (auto _ : state) benchmark::DoNotOptimize(simulator.simulate(*input, options));
+  state.counters["realtime_factor"] =
+      benchmark::Counter(kDuration_s * state.iterations(), benchmark::Counter::kIsRate);
+  setLabel(state);
+}
+
+void BM_Simbody(benchmark::State& state) {
+  const VehicleDescription vehicle = loadVehicle(modelPath(state.range(0)));
+  const StateSpaceModel layout(vehicle);
+  const auto input = makeInput(state.range(1), vehicle);
+  const SimbodyVehicle simbody(vehicle, *input);
+  const SimulationOptions options{kDuration_s, 1e-3};
+  for (auto _ : state) benchmark::DoNotOptimize(simulateSimbody(simbody, vehicle, layout, options));
+  state.counters["realtime_factor"] =
+      benchmark::Counter(kDuration_s * state.iterations(), benchmark::Counter::kIsRate);
+  setLabel(state);
+}
+
+void BM_SimbodyRealizeAcceleration(benchmark::State& state) {
+  const VehicleDescription vehicle = loadVehicle(modelPath(state.range(0)));
+  const auto input = makeInput(1, vehicle);
+  const SimbodyVehicle simbody(vehicle, *input);
+  SimTK::State s = simbody.getDefaultState();
+  double t = 0.0;
+  for (auto _ : state) {
+    s.setTime(t += 1e-4);  // a new time invalidates every stage from Time on
+    simbody.getSystem().realize(s, SimTK::Stage::Acceleration);
+  }
+  state.SetLabel("config" + std::to_string(state.range(0)));
+}
+
+void BM_StateSpaceStep(benchmark::State& state) {
+  const VehicleDescription vehicle = loadVehicle(modelPath(state.range(0)));
+  const StateSpaceModel model(vehicle);
+  const StateSpaceSimulator simulator(model, vehicle, 1e-3);
+  Eigen::VectorXd v = Eigen::VectorXd::Ones(model.getNumStates());
+  const Eigen::VectorXd w = Eigen::VectorXd::Ones(4 * model.getBC().cols());
+  for (auto _ : state) {
+    v = simulator.step(v, w) * 0.5;
+    benchmark::DoNotOptimize(v.data());
+  }
+  state.SetLabel("config" + std::to_string(state.range(0)));
+}
+
+BENCHMARK(BM_StateSpace)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Simbody)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimbodyRealizeAcceleration)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StateSpaceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace railsim
+
+BENCHMARK_MAIN();
