@@ -10,6 +10,8 @@ add_library(railsim_core STATIC
   track/track_profile.cpp
   analysis/time_history.cpp
   analysis/output_channels.cpp
+  analysis/frequency_response.cpp
+  analysis/engine_comparison.cpp
   analysis/modal_analysis.cpp
   io/atomic_file.cpp
   io/mode_report.cpp
@@ -36,6 +38,7 @@ add_executable(railsim
   cli/arguments.cpp
   cli/command_modes.cpp
   cli/command_simulate.cpp
+  cli/command_validate.cpp
   cli/track_options.cpp
 )
 target_link_libraries(railsim PRIVATE railsim_core railsim_simbody)

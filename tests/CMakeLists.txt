@@ -16,3 +16,12 @@ target_compile_definitions(railsim_tests PRIVATE
   RAILSIM_EXECUTABLE="$<TARGET_FILE:railsim>")
 add_dependencies(railsim_tests railsim)
 gtest_discover_tests(railsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Engine cross-validation on both shipped vehicles and several bending-mode counts.
+foreach(config config1 config2)
+  foreach(modes 1 2 4)
+    add_test(NAME validate_${config}_modes${modes}
+             COMMAND railsim validate models/${config}.urdf --modes ${modes}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endforeach()
+endforeach()

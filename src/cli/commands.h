@@ -13,4 +13,7 @@ int runModesCommand(const std::vector<std::string>& words, std::ostream& out);
 // railsim simulate MODEL [--engine E] [--input harmonic|step ...] [--duration S] [--csv FILE]
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out);
 
+// railsim validate MODEL [--modes N]; 0 when every comparison holds, 1 otherwise
+int runValidateCommand(const std::vector<std::string>& words, std::ostream& out);
+
 }  // namespace railsim

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   try {
     if (words[0] == "modes") return railsim::runModesCommand(rest, std::cout);
     if (words[0] == "simulate") return railsim::runSimulateCommand(rest, std::cout);
+    if (words[0] == "validate") return railsim::runValidateCommand(rest, std::cout);
     throw railsim::UsageError("unknown command \"" + words[0] + "\"");
   } catch (const railsim::UsageError& e) {
     std::cerr << "railsim: " << e.what() << "\n" << kUsage;

@@ -53,13 +53,10 @@ StepProfile::StepProfile(double height_m, double ramp_length_m, double start_m)
 }
 
 ProfilePoint StepProfile::calcAt(double s_m) const {
-  const double x = s_m - start_m_;
-  if (x <= 0.0) return {};
-  if (x >= ramp_length_m_) return {height_m_, 0.0, 0.0};
-  const double l = ramp_length_m_, u = x / l, u2 = u * u;
-  return {height_m_ * u2 * u * (10.0 - 15.0 * u + 6.0 * u2),
-          height_m_ / l * 30.0 * u2 * (1.0 - 2.0 * u + u2),
-          height_m_ / (l * l) * 60.0 * u * (1.0 - 3.0 * u + 2.0 * u2)};
+  const double scale = 2.0 / ramp_length_m_;
+  const double x = scale * (s_m - start_m_ - 0.5 * ramp_length_m_);
+  const double slope = height_m_ * scale / std::sqrt(M_PI) * std::exp(-x * x);  // dz/ds
+  return {0.5 * height_m_ * (1.0 + std::erf(x)), slope, -2.0 * x * scale * slope};
 }
 
 std::vector<double> calcWheelsetOffsets(const VehicleDescription& vehicle) {

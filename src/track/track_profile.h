@@ -52,9 +52,10 @@ class SumOfSinesProfile : public TrackProfile {
   std::vector<Component> components_;
 };
 
-// A rise of `height` starting at distance `start`, smoothed over `ramp_length` by the quintic
-// smoothstep z = h (10 x^3 - 15 x^4 + 6 x^5), x = (s - start) / l: displacement, velocity and
-// acceleration are continuous, so every engine sees a well-defined, finite excitation.
+// A rise of `height` centred at distance `start + ramp_length / 2`, smoothed by a Gaussian:
+// z = h (1 + erf(2 (s - s_mid) / ramp_length)) / 2, which climbs from 8 % to 92 % of the height
+// over the ramp length. Every derivative is continuous, so neither engine's interpolation meets
+// a kink; 3 ramp lengths before the middle the profile is flat to 1e-20 of the height.
 class StepProfile : public TrackProfile {
  public:
   StepProfile(double height_m, double ramp_length_m, double start_m);
@@ -75,6 +76,9 @@ class ProfileExcitation : public WheelsetExcitation {
   ProfileExcitation(std::shared_ptr<const TrackProfile> profile, double speed_m_s,
                     std::vector<double> offsets_m, double front_start_m = 0.0);
   WheelsetMotion calcMotion(int wheelset, double time_s) const override;
+  // Each wheelset's distance along the profile at t = 0.
+  const std::vector<double>& getStartPositions() const { return start_m_; }
+  double getSpeed() const { return speed_m_s_; }
 
  private:
   std::shared_ptr<const TrackProfile> profile_;

@@ -1,0 +1,43 @@
+#include "analysis/engine_comparison.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace railsim {
+
+std::vector<EigenvalueMatch> matchEigenvalues(const Eigen::VectorXcd& reference,
+                                              const Eigen::VectorXcd& other) {
+  std::vector<EigenvalueMatch> matches;
+  for (int i = 0; i < reference.size(); ++i) {
+    if (reference(i).imag() < 0.0) continue;
+    EigenvalueMatch m{reference(i), other(0), 0.0};
+    for (int j = 1; j < other.size(); ++j)
+      if (std::abs(other(j) - reference(i)) < std::abs(m.nearest - reference(i)))
+        m.nearest = other(j);
+    m.relative_difference = std::abs(m.nearest - m.reference) / std::abs(m.reference);
+    matches.push_back(m);
+  }
+  return matches;
+}
+
+std::vector<ChannelDifference> compareHistories(const TimeHistory& reference,
+                                                const TimeHistory& other) {
+  if (reference.names != other.names || reference.getNumSamples() != other.getNumSamples())
+    throw std::invalid_argument("histories with different channels or samples");
+  std::vector<ChannelDifference> differences;
+  for (size_t c = 1; c < reference.names.size(); ++c) {
+    ChannelDifference d{reference.names[c]};
+    double largest = 0.0;
+    for (size_t k = 0; k < reference.getNumSamples(); ++k) {
+      d.peak = std::max(d.peak, std::abs(reference.columns[c][k]));
+      const double diff = std::abs(other.columns[c][k] - reference.columns[c][k]);
+      largest = std::isnan(diff) ? INFINITY : std::max(largest, diff);
+    }
+    if (d.peak == 0.0) continue;
+    d.relative_difference = largest / d.peak;
+    differences.push_back(d);
+  }
+  return differences;
+}
+
+}  // namespace railsim

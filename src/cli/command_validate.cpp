@@ -1,0 +1,204 @@
+// railsim validate: the Simbody engine against the state-space model, three ways (eigenvalues,
+// harmonic steady state, time histories), with pass/fail limits; exit status 0 only if all hold.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/engine_comparison.h"
+#include "analysis/frequency_response.h"
+#include "analysis/modal_analysis.h"
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "model/model_loader.h"
+#include "simbody/simbody_linearization.h"
+#include "simbody/simbody_simulator.h"
+#include "simbody/simbody_vehicle.h"
+#include "statespace/state_space_model.h"
+#include "statespace/state_space_simulator.h"
+#include "track/track_profile.h"
+
+namespace railsim {
+namespace {
+
+constexpr double kEigenvalueLimit = 1e-6;
+constexpr double kHarmonicLimit = 1e-3;
+constexpr double kHistoryLimit = 1e-4;
+constexpr double kSpeed_m_s = 100.0 / 3.6;
+// Accuracy asked of Simbody's integrator for the comparisons (relative to 1 mm).
+constexpr double kHarmonicAccuracy = 1e-7;
+constexpr double kHistoryAccuracy = 1e-9;
+
+std::string scientific(double value) {
+  std::ostringstream text;
+  text << std::scientific << std::setprecision(2) << value;
+  return text.str();
+}
+
+const char* verdict(bool pass) {
+  return pass ? "PASS" : "FAIL";
+}
+
+// Eigenvalues of both engines, side by side.
+bool checkEigenvalues(const StateSpaceModel& model, const VehicleDescription& vehicle,
+                      const Eigen::MatrixXd& a_simbody, std::ostream& out) {
+  const std::vector<Mode> modes = calcModes(model, vehicle);
+  const std::vector<EigenvalueMatch> matches =
+      matchEigenvalues(model.getA().eigenvalues(), a_simbody.eigenvalues());
+  out << "Eigenvalues [1/s]: state-space model | Simbody, linearized numerically\n";
+  double worst = 0.0;
+  for (const Mode& mode : modes) {
+    const auto it = std::min_element(matches.begin(), matches.end(), [&](auto& l, auto& r) {
+      return std::abs(l.reference - mode.eigenvalue) < std::abs(r.reference - mode.eigenvalue);
+    });
+    worst = std::max(worst, it->relative_difference);
+    out << "  " << std::left << std::setw(36) << mode.name << std::right << std::fixed
+        << std::setprecision(6) << std::setw(12) << it->reference.real() << std::showpos
+        << std::setw(13) << it->reference.imag() << "j" << std::noshowpos << " |" << std::setw(12)
+        << it->nearest.real() << std::showpos << std::setw(13) << it->nearest.imag() << "j"
+        << std::noshowpos << "   rel. diff " << scientific(it->relative_difference) << "\n";
+  }
+  out << "  largest relative difference " << scientific(worst) << " (limit "
+      << scientific(kEigenvalueLimit) << "): " << verdict(worst <= kEigenvalueLimit) << "\n\n";
+  return worst <= kEigenvalueLimit;
+}
+
+// Excitation frequencies: 0.5 Hz, every oscillatory mode between 0.5 and 30 Hz, and 30 Hz.
+std::vector<double> pickFrequencies(const std::vector<Mode>& modes) {
+  std::vector<double> f = {0.5, 30.0};
+  for (const Mode& m : modes) {
+    const double hz = m.damped_angular_frequency_rad_s / (2 * M_PI);
+    if (m.oscillatory && hz > 0.5 && hz < 30.0) f.push_back(hz);
+  }
+  std::sort(f.begin(), f.end());
+  f.erase(std::unique(f.begin(), f.end(), [](double a, double b) { return b - a < 1e-3 * b; }),
+          f.end());
+  return f;
+}
+
+// Simbody's steady-state amplitudes (after the slowest mode has decayed by 1e-4) against the
+// state-space frequency response. A coordinate's difference is relative to its own amplitude, or
+// to 1e-3 of the largest of its kind (metres, radians, modal) when it is smaller than that.
+bool checkHarmonics(const StateSpaceModel& model, const VehicleDescription& vehicle,
+                    std::ostream& out) {
+  const std::vector<Mode> modes = calcModes(model, vehicle);
+  double slowest_decay = INFINITY;
+  for (const Mode& m : modes) slowest_decay = std::min(slowest_decay, -m.eigenvalue.real());
+  const double settle_s = std::log(1e4) / slowest_decay;
+  const std::vector<Coordinate>& free = model.getFreeCoordinates();
+  out << "Harmonic steady state at 100 km/h, 1 mm track amplitude (settled " << std::fixed
+      << std::setprecision(1) << settle_s << " s): amplitudes, Simbody vs state-space FRF\n";
+  out << "  " << std::setw(8) << "f [Hz]" << std::setw(16) << "wavelength [m]"
+      << "   " << std::left << std::setw(22) << "worst coordinate" << std::right << std::setw(14)
+      << "|x| [FRF]" << std::setw(12) << "rel. diff"
+      << "\n";
+  double worst_all = 0.0;
+  for (double f : pickFrequencies(modes)) {
+    const double omega = 2 * M_PI * f, wavelength = kSpeed_m_s / f;
+    const auto profile = std::make_shared<HarmonicProfile>(wavelength, 1e-3);
+    const ProfileExcitation track(profile, kSpeed_m_s, calcWheelsetOffsets(vehicle));
+    const Eigen::VectorXcd v0 = calcHarmonicResponse(
+        model, omega, calcHarmonicWheelsetPhasors(track.getStartPositions(), wavelength, 1e-3));
+
+    const SimbodyVehicle simbody(vehicle, track);
+    SimulationOptions options;
+    const double period = 1.0 / f;
+    options.output_interval_s = period / 40.0;
+    options.duration_s = (std::ceil(settle_s / period) + std::max(4.0, std::ceil(f))) * period;
+    options.accuracy = kHarmonicAccuracy;
+    const TimeHistory history = simulateSimbody(simbody, vehicle, model, options);
+    std::vector<double> t;
+    const size_t first = static_cast<size_t>(std::ceil(settle_s / options.output_interval_s));
+    t.assign(history.columns[0].begin() + first, history.columns[0].end());
+
+    std::vector<double> amplitude_ss(free.size()), amplitude_sb(free.size());
+    std::map<Coordinate::Kind, double> largest;
+    for (size_t k = 0; k < free.size(); ++k) {
+      amplitude_ss[k] = std::abs(v0(model.displacementOffset() + k));
+      const std::vector<double>& column = history.columns[history.findChannel(free[k].name)];
+      amplitude_sb[k] = std::abs(fitPhasor(t, {column.begin() + first, column.end()}, omega));
+      largest[free[k].kind] = std::max(largest[free[k].kind], amplitude_ss[k]);
+    }
+    double worst = 0.0;
+    size_t worst_k = 0;
+    for (size_t k = 0; k < free.size(); ++k) {
+      const double scale = std::max(amplitude_ss[k], 1e-3 * largest[free[k].kind]);
+      const double diff = scale > 0 ? std::abs(amplitude_sb[k] - amplitude_ss[k]) / scale : 0.0;
+      if (diff >= worst) worst = diff, worst_k = k;
+    }
+    worst_all = std::max(worst_all, worst);
+    out << "  " << std::setw(8) << std::setprecision(3) << f << std::setw(16) << wavelength << "   "
+        << std::left << std::setw(22) << free[worst_k].name << std::right << std::setw(14)
+        << scientific(amplitude_ss[worst_k]) << std::setw(12) << scientific(worst) << "\n";
+  }
+  out << "  largest relative difference " << scientific(worst_all) << " (limit "
+      << scientific(kHarmonicLimit) << "): " << verdict(worst_all <= kHarmonicLimit) << "\n\n";
+  return worst_all <= kHarmonicLimit;
+}
+
+// Both engines' time histories for the same inputs, every channel against its peak.
+bool checkHistories(const StateSpaceModel& model, const VehicleDescription& vehicle,
+                    std::ostream& out) {
+  struct Input {
+    const char* name;
+    std::shared_ptr<const TrackProfile> profile;
+    double duration_s;
+  };
+  const Input inputs[] = {
+      {"step 1 mm over 1 m", std::make_shared<StepProfile>(1e-3, 1.0, 0.1 * kSpeed_m_s), 4.0},
+      {"24 sines 0.5-60 Hz",
+       std::make_shared<SumOfSinesProfile>(
+           SumOfSinesProfile::makeBroadband(kSpeed_m_s / 0.5, kSpeed_m_s / 60.0, 24, 2e-3)),
+       2.0}};
+  out << "Time histories at 100 km/h, sampled every 1 ms: max |Simbody - state-space| / peak\n";
+  double worst_all = 0.0;
+  for (const Input& input : inputs) {
+    const ProfileExcitation track(input.profile, kSpeed_m_s, calcWheelsetOffsets(vehicle));
+    SimulationOptions options;
+    options.duration_s = input.duration_s;
+    options.accuracy = kHistoryAccuracy;
+    const TimeHistory reference =
+        StateSpaceSimulator(model, vehicle, options.output_interval_s).simulate(track, options);
+    const SimbodyVehicle simbody(vehicle, track);
+    const TimeHistory other = simulateSimbody(simbody, vehicle, model, options);
+    const std::vector<ChannelDifference> diffs = compareHistories(reference, other);
+    const auto worst = std::max_element(diffs.begin(), diffs.end(), [](auto& l, auto& r) {
+      return l.relative_difference < r.relative_difference;
+    });
+    worst_all = std::max(worst_all, worst->relative_difference);
+    out << "  " << std::left << std::setw(22) << input.name << " worst channel " << std::setw(24)
+        << worst->channel << std::right << " peak " << scientific(worst->peak) << "  rel. diff "
+        << scientific(worst->relative_difference) << "\n";
+  }
+  out << "  largest relative difference " << scientific(worst_all) << " (limit "
+      << scientific(kHistoryLimit) << "): " << verdict(worst_all <= kHistoryLimit) << "\n\n";
+  return worst_all <= kHistoryLimit;
+}
+
+}  // namespace
+
+int runValidateCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words, {"--modes"});
+  if (args.positional().size() != 1) throw UsageError("validate expects one MODEL file");
+  LoadOptions options;
+  options.bending_modes = args.getInt("--modes", 0, 1, 10);
+  const std::string& path = args.positional()[0];
+  const VehicleDescription vehicle = loadVehicle(path, options);
+  const StateSpaceModel model(vehicle);
+  const NoExcitation still;
+  const SimbodyVehicle simbody(vehicle, still);
+  out << "railsim validate " << path << ": Simbody engine against the state-space model, "
+      << model.getNumFree() << " free coordinates, " << model.getNumAirSpringStates()
+      << " air-spring states\n\n";
+  const bool eigen_ok =
+      checkEigenvalues(model, vehicle, calcSimbodyStateMatrix(simbody, model), out);
+  const bool harmonic_ok = checkHarmonics(model, vehicle, out);
+  const bool history_ok = checkHistories(model, vehicle, out);
+  const bool pass = eigen_ok && harmonic_ok && history_ok;
+  out << "validate: " << verdict(pass) << "\n";
+  return pass ? 0 : 1;
+}
+
+}  // namespace railsim
