@@ -8,6 +8,9 @@ add_executable(railsim_tests
   analysis/modal_analysis_test.cpp
   cli/cli_test.cpp
   simbody/simbody_vehicle_test.cpp
+  track/track_profile_test.cpp
+  statespace/state_space_simulator_test.cpp
+  analysis/engine_comparison_test.cpp
 )
 target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody GTest::gtest_main)
 target_include_directories(railsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

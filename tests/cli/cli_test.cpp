@@ -78,11 +78,30 @@ TEST_F(CliTest, ModeCountOption) {
   EXPECT_EQ(run("modes " + test::sourcePath("models/config1.urdf") + " --modes 0").status, 2);
 }
 
+TEST_F(CliTest, SimulateWritesTheChannels) {
+  const std::string csv = (dir_ / "run.csv").string();
+  for (const char* engine : {"statespace", "simbody"}) {
+    const RunResult r = run("simulate " + test::sourcePath("models/config1.urdf") + " --engine " +
+                            engine + " --input step --height 0.005 --duration 0.5 --csv " + csv);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string text = test::readText(csv);
+    EXPECT_EQ(text.rfind("time_s,wheelset_11.z,", 0), 0u) << engine;
+    EXPECT_NE(text.find("secondary_2.upper.acc,"), std::string::npos);
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 502) << engine;  // header, 0..0.5 s
+    EXPECT_NE(r.out.find("carbody.z"), std::string::npos);
+  }
+}
+
 TEST_F(CliTest, UsageErrors) {
   EXPECT_EQ(run("").status, 2);
   EXPECT_EQ(run("fly").status, 2);
   EXPECT_EQ(run("modes").status, 2);
   EXPECT_EQ(run("modes a.urdf --bogus 1").status, 2);
+  const std::string model = test::sourcePath("models/config1.urdf");
+  EXPECT_EQ(run("modes " + model + " --engine ode45").status, 2);
+  EXPECT_EQ(run("simulate " + model + " --input square").status, 2);
+  EXPECT_EQ(run("simulate " + model + " --speed -5").status, 2);
+  EXPECT_EQ(run("validate").status, 2);
   EXPECT_EQ(run("--help").status, 0);
 }
 

@@ -1,0 +1,72 @@
+// Track profiles and the wheelset excitation: derivatives, delays, the smoothed step.
+#include "track/track_profile.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/model_loader.h"
+#include "support/test_paths.h"
+
+namespace railsim {
+namespace {
+
+// dz/ds and d2z/ds2 against central differences of the profile itself.
+void expectConsistentDerivatives(const TrackProfile& profile, double s, double tolerance) {
+  const double h = 1e-4;
+  const ProfilePoint p = profile.calcAt(s), plus = profile.calcAt(s + h),
+                     minus = profile.calcAt(s - h);
+  EXPECT_NEAR(p.slope, (plus.z_m - minus.z_m) / (2 * h), tolerance) << "at " << s;
+  EXPECT_NEAR(p.curvature_per_m, (plus.slope - minus.slope) / (2 * h), tolerance) << "at " << s;
+}
+
+TEST(TrackProfile, HarmonicValuesAndDerivatives) {
+  const HarmonicProfile profile(4.0, 2e-3);
+  EXPECT_NEAR(profile.calcAt(1.0).z_m, 2e-3, 1e-15);  // a quarter wavelength
+  EXPECT_NEAR(profile.calcAt(0.0).slope, 2e-3 * 2 * M_PI / 4.0, 1e-15);
+  for (double s : {0.3, 1.7, 3.9}) expectConsistentDerivatives(profile, s, 1e-9);
+}
+
+TEST(TrackProfile, StepRisesSmoothlyToItsHeight) {
+  const StepProfile step(0.01, 1.0, 5.0);
+  EXPECT_LT(std::abs(step.calcAt(2.0).z_m), 1e-20);
+  EXPECT_NEAR(step.calcAt(5.5).z_m, 0.005, 1e-15);  // half way at the middle of the ramp
+  EXPECT_NEAR(step.calcAt(5.0).z_m, 0.01 * 0.5 * (1 - std::erf(1.0)), 1e-15);  // 8 %
+  EXPECT_NEAR(step.calcAt(9.0).z_m, 0.01, 1e-15);
+  for (double s : {4.8, 5.3, 5.5, 6.1}) expectConsistentDerivatives(step, s, 1e-8);
+}
+
+TEST(TrackProfile, SumOfSinesAddsItsComponents) {
+  const SumOfSinesProfile sines({{2.0, 1e-3, 0.0}, {0.5, 1e-4, 1.0}});
+  const double s = 0.37;
+  EXPECT_NEAR(sines.calcAt(s).z_m, 1e-3 * std::sin(M_PI * s) + 1e-4 * std::sin(4 * M_PI * s + 1.0),
+              1e-16);
+  expectConsistentDerivatives(sines, s, 1e-8);
+}
+
+TEST(WheelsetExcitation, OffsetsAreTheWheelbases) {
+  const VehicleDescription v = loadVehicle(test::sourcePath("models/config1.urdf"));
+  const std::vector<double> p = calcWheelsetOffsets(v);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_DOUBLE_EQ(p[0], 0.0);   // rear wheelset
+  EXPECT_DOUBLE_EQ(p[1], 2.5);   // 2b
+  EXPECT_DOUBLE_EQ(p[2], 19.0);  // 2a
+  EXPECT_DOUBLE_EQ(p[3], 21.5);  // 2(a + b)
+}
+
+TEST(WheelsetExcitation, EachWheelsetSeesTheProfileDelayedByItsOffset) {
+  const auto profile = std::make_shared<StepProfile>(0.01, 1.0, 10.0);
+  const double v = 20.0;
+  const ProfileExcitation track(profile, v, {0.0, 2.5, 19.0, 21.5});
+  // The rear wheelset is where the front one was (21.5 m behind it) 21.5 / v seconds later.
+  for (double t : {0.1, 0.4, 0.55}) {
+    const WheelsetMotion front = track.calcMotion(3, t), rear = track.calcMotion(0, t + 21.5 / v);
+    EXPECT_NEAR(rear.z_m, front.z_m, 1e-15);
+    EXPECT_NEAR(rear.zdot_m_s, front.zdot_m_s, 1e-12);
+    EXPECT_NEAR(front.zdot_m_s, v * profile->calcAt(track.getStartPositions()[3] + v * t).slope,
+                1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace railsim
