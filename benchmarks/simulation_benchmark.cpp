@@ -25,14 +25,15 @@ std::string modelPath(int config) {
 }
 
 // Input 0: harmonic, wavelength 10.86 m (2.56 Hz at 100 km/h). Input 1: 24 sines from 55 m to
-// 0.46 m (0.5-60 Hz at 100 km/h).
+// 0.46 m (0.5-60 Hz at 100 km/h), tabulated.
 std::unique_ptr<ProfileExcitation> makeInput(int input, const VehicleDescription& vehicle) {
   std::shared_ptr<const TrackProfile> profile;
   if (input == 0)
     profile = std::make_shared<HarmonicProfile>(10.86, 1e-3);
-  else
-    profile = std::make_shared<SumOfSinesProfile>(
-        SumOfSinesProfile::makeBroadband(kSpeed_m_s / 0.5, kSpeed_m_s / 60.0, 24, 2e-3));
+  else  // tabulated every 2 cm, as random and measured profiles will be
+    profile = std::make_shared<TabulatedProfile>(
+        SumOfSinesProfile::makeBroadband(kSpeed_m_s / 0.5, kSpeed_m_s / 60.0, 24, 2e-3), -50.0,
+        kSpeed_m_s * kDuration_s + 50.0, 0.02);
   return std::make_unique<ProfileExcitation>(profile, kSpeed_m_s, calcWheelsetOffsets(vehicle));
 }
 

@@ -14,7 +14,7 @@ int TimeHistory::findChannel(const std::string& name) const {
 void TimeHistory::appendSample(const std::vector<double>& values) {
   if (values.size() != names.size())
     throw std::logic_error("sample size does not match the channels");
-  columns.resize(names.size());
+  if (columns.size() != names.size()) columns.resize(names.size());
   for (size_t c = 0; c < values.size(); ++c) columns[c].push_back(values[c]);
 }
 

@@ -2,6 +2,7 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,10 +10,7 @@ namespace railsim {
 
 StateSpaceSimulator::StateSpaceSimulator(const StateSpaceModel& model,
                                          const VehicleDescription& vehicle, double step_s)
-    : model_(model),
-      vehicle_(vehicle),
-      step_s_(step_s),
-      support_points_(findSupportPoints(vehicle)) {
+    : model_(model), vehicle_(vehicle), step_s_(step_s) {
   if (!(step_s > 0.0)) throw std::invalid_argument("the state-space step must be > 0");
   const Eigen::MatrixXd& a = model.getA();
   const Eigen::MatrixXd& b = model.getBC();
@@ -38,6 +36,9 @@ StateSpaceSimulator::StateSpaceSimulator(const StateSpaceModel& model,
   gamma_.middleCols(m, m) = g[1] - 2 * g[2] + g[3];
   gamma_.middleCols(2 * m, m) = 3 * g[2] - 2 * g[3];
   gamma_.middleCols(3 * m, m) = -g[2] + g[3];
+  step_map_.resize(n, n + 4 * m);
+  step_map_ << phi_, gamma_;
+  output_map_ = calcOutputMap();
 }
 
 void StateSpaceSimulator::calcInput(const WheelsetExcitation& excitation, double t,
@@ -53,68 +54,79 @@ void StateSpaceSimulator::calcInput(const WheelsetExcitation& excitation, double
   }
 }
 
+Eigen::MatrixXd StateSpaceSimulator::calcOutputMap() const {
+  const int n_f = model_.getNumFree(), n_c = model_.getConstrainedCoordinates().size();
+  const int n_v = model_.getNumStates(), n_u = 2 * n_c, n_x = n_c + n_f;
+  // Building blocks over p = [v; u; h u'] with u = {z_C'; z_C}.
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n_x, n_v + 2 * n_u);  // {z_C; x_F}
+  Eigen::MatrixXd xdot = x, xddot = x;
+  x.topRows(n_c).middleCols(n_v + n_c, n_c).setIdentity();
+  x.bottomRows(n_f).middleCols(model_.displacementOffset(), n_f).setIdentity();
+  xdot.topRows(n_c).middleCols(n_v, n_c).setIdentity();
+  xdot.bottomRows(n_f).middleCols(model_.velocityOffset(), n_f).setIdentity();
+  xddot.topRows(n_c).middleCols(n_v + n_u, n_c).setIdentity() /= step_s_;
+  xddot.bottomRows(n_f).leftCols(n_v) = model_.getA().topRows(n_f);
+  xddot.bottomRows(n_f).middleCols(n_v, n_u) = model_.getBC().topRows(n_f);
+
+  const std::vector<SupportPoint> points = findSupportPoints(vehicle_);
+  const Eigen::MatrixXd& lambda = model_.getElongationJacobian();
+  const int n_e = static_cast<int>(lambda.rows());
+  Eigen::MatrixXd map(n_x + n_f + 2 * points.size() + n_e, n_v + 2 * n_u);
+  int row = 0;
+  map.middleRows(row, n_x) = x, row += n_x;
+  map.middleRows(row, n_f) = xddot.bottomRows(n_f), row += n_f;
+  for (const SupportPoint& p : points) {
+    const Eigen::RowVectorXd j = model_.getEndJacobian(p.element, p.upper);
+    map.row(row++) = j * x;
+    map.row(row++) = j * xddot;
+  }
+  int air = 0;
+  for (int e = 0; e < n_e; ++e) {
+    const SuspensionElement& element = vehicle_.elements[e];
+    if (element.kind == ElementKind::kSpringDamper) {
+      // A controlled element's damper is an input, not part of its passive force.
+      const std::vector<int>& controlled = model_.getControlledElements();
+      const bool passive = std::count(controlled.begin(), controlled.end(), e) == 0;
+      map.row(row) = -element.stiffness_N_per_m * lambda.row(e) * x;
+      if (passive) map.row(row) -= element.damping_N_s_per_m * lambda.row(e) * xdot;
+    } else {  // Nishimura: -k dL - k_U (dL - y)
+      map.row(row) =
+          -(element.stiffness_N_per_m + element.upper_stiffness_N_per_m) * lambda.row(e) * x;
+      map(row, model_.airSpringOffset() + air++) += element.upper_stiffness_N_per_m;
+    }
+    ++row;
+  }
+  return map;
+}
+
 TimeHistory StateSpaceSimulator::simulate(const WheelsetExcitation& excitation,
                                           const SimulationOptions& options) const {
   if (std::abs(options.output_interval_s - step_s_) > 1e-12 * step_s_)
     throw std::invalid_argument("the state-space engine samples at its step");
   TimeHistory history;
   history.names = makeChannelNames(vehicle_, model_);
-  const int m = static_cast<int>(model_.getBC().cols());
+  const int m = static_cast<int>(model_.getBC().cols()), n = model_.getNumStates();
   const long steps = std::lround(options.duration_s / step_s_);
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(model_.getNumStates());
-  Eigen::VectorXd w(4 * m);
-  calcInput(excitation, 0.0, w.segment(0, m), w.segment(m, m));
-  record(v, excitation, 0.0, history);
+
+  // p = [v; u_k; h u_k'; u_{k+1}; h u_{k+1}']: the step reads all of it, the outputs its head.
+  // Samples go row by row into one buffer, transposed into the columns at the end.
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(n + 4 * m), v_next(n);
+  const long channels = output_map_.rows();
+  Eigen::MatrixXd rows(channels, steps + 1);  // column k: the outputs at sample k
+  calcInput(excitation, 0.0, p.segment(n, m), p.segment(n + m, m));
+  rows.col(0).noalias() = output_map_ * p.head(n + 2 * m);
   for (long k = 1; k <= steps; ++k) {
-    const double t = k * step_s_;
-    calcInput(excitation, t, w.segment(2 * m, m), w.segment(3 * m, m));
-    v = step(v, w);
-    w.head(2 * m) = w.tail(2 * m);
-    record(v, excitation, t, history);
+    calcInput(excitation, k * step_s_, p.segment(n + 2 * m, m), p.segment(n + 3 * m, m));
+    v_next.noalias() = step_map_ * p;
+    p.head(n) = v_next;
+    p.segment(n, 2 * m) = p.tail(2 * m);
+    rows.col(k).noalias() = output_map_ * p.head(n + 2 * m);
   }
+  history.columns.assign(channels + 1, std::vector<double>(steps + 1));
+  for (long k = 0; k <= steps; ++k) history.columns[0][k] = k * step_s_;
+  for (long c = 0; c < channels; ++c)
+    for (long k = 0; k <= steps; ++k) history.columns[c + 1][k] = rows(c, k);
   return history;
-}
-
-void StateSpaceSimulator::record(const Eigen::VectorXd& v, const WheelsetExcitation& excitation,
-                                 double t, TimeHistory& history) const {
-  const int n_f = model_.getNumFree(), n_c = model_.getConstrainedCoordinates().size();
-  Eigen::VectorXd u(2 * n_c), unused(2 * n_c);
-  calcInput(excitation, t, u, unused);
-  const Eigen::VectorXd vdot = model_.getA() * v + model_.getBC() * u;
-
-  // Full coordinates x = {z_C; x_F} with their rates and accelerations.
-  Eigen::VectorXd x(n_c + n_f), xdot(n_c + n_f), xddot(n_c + n_f);
-  for (int k = 0; k < n_c; ++k) {
-    const WheelsetMotion motion = excitation.calcMotion(k, t);
-    x(k) = motion.z_m, xdot(k) = motion.zdot_m_s, xddot(k) = motion.zddot_m_s2;
-  }
-  x.tail(n_f) = v.segment(model_.displacementOffset(), n_f);
-  xdot.tail(n_f) = v.segment(model_.velocityOffset(), n_f);
-  xddot.tail(n_f) = vdot.segment(model_.velocityOffset(), n_f);
-
-  std::vector<double> sample = {t};
-  for (int k = 0; k < n_c; ++k) sample.push_back(x(k));
-  for (int k = 0; k < n_f; ++k) sample.push_back(x(n_c + k));
-  for (int k = 0; k < n_f; ++k) sample.push_back(xddot(n_c + k));
-  for (const SupportPoint& p : support_points_) {
-    const Eigen::RowVectorXd j = model_.getEndJacobian(p.element, p.upper);
-    sample.push_back(j.dot(x));
-    sample.push_back(j.dot(xddot));
-  }
-  const Eigen::MatrixXd& lambda = model_.getElongationJacobian();
-  int air = 0;
-  for (size_t e = 0; e < vehicle_.elements.size(); ++e) {
-    const SuspensionElement& element = vehicle_.elements[e];
-    const double dl = lambda.row(e).dot(x), dl_rate = lambda.row(e).dot(xdot);
-    if (element.kind == ElementKind::kSpringDamper) {
-      sample.push_back(-element.stiffness_N_per_m * dl - element.damping_N_s_per_m * dl_rate);
-    } else {
-      const double y = v(model_.airSpringOffset() + air++);
-      sample.push_back(-element.stiffness_N_per_m * dl -
-                       element.upper_stiffness_N_per_m * (dl - y));
-    }
-  }
-  history.appendSample(sample);
 }
 
 }  // namespace railsim

@@ -30,7 +30,7 @@ class StateSpaceSimulator {
   TimeHistory simulate(const WheelsetExcitation& excitation,
                        const SimulationOptions& options) const;
 
-  // One step from v with the inputs at both ends; exposed for benchmarks and tests.
+  // One step from v with the inputs w at both ends; exposed for benchmarks and tests.
   Eigen::VectorXd step(const Eigen::VectorXd& v, const Eigen::VectorXd& w) const {
     return phi_ * v + gamma_ * w;
   }
@@ -39,15 +39,16 @@ class StateSpaceSimulator {
   // u_C and h u_C' at time t, stacked: the half of w that belongs to one end of a step.
   void calcInput(const WheelsetExcitation& excitation, double t, Eigen::Ref<Eigen::VectorXd> u,
                  Eigen::Ref<Eigen::VectorXd> h_udot) const;
-  void record(const Eigen::VectorXd& v, const WheelsetExcitation& excitation, double t,
-              TimeHistory& history) const;
+  // Output channel values after time, as one linear map of [v; u; h u'].
+  Eigen::MatrixXd calcOutputMap() const;
 
   const StateSpaceModel& model_;
   const VehicleDescription& vehicle_;
   double step_s_;
-  std::vector<SupportPoint> support_points_;
-  Eigen::MatrixXd phi_;    // e^{A h}
-  Eigen::MatrixXd gamma_;  // n_v by 4 n_u, acting on w = [u_k; h u_k'; u_{k+1}; h u_{k+1}']
+  Eigen::MatrixXd phi_;         // e^{A h}
+  Eigen::MatrixXd gamma_;       // n_v by 4 n_u, acting on w = [u_k; h u_k'; u_{k+1}; h u_{k+1}']
+  Eigen::MatrixXd step_map_;    // [phi gamma], acting on [v; w]
+  Eigen::MatrixXd output_map_;  // channels after time_s, acting on [v; u; h u']
 };
 
 }  // namespace railsim

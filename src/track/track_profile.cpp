@@ -59,6 +59,37 @@ ProfilePoint StepProfile::calcAt(double s_m) const {
   return {0.5 * height_m_ * (1.0 + std::erf(x)), slope, -2.0 * x * scale * slope};
 }
 
+TabulatedProfile::TabulatedProfile(const TrackProfile& source, double start_m, double end_m,
+                                   double spacing_m)
+    : start_m_(start_m), spacing_m_(spacing_m) {
+  if (!(spacing_m > 0.0) || !(end_m > start_m))
+    throw std::invalid_argument("tabulated profile needs spacing > 0 and end > start");
+  const long n = static_cast<long>(std::ceil((end_m - start_m) / spacing_m));
+  for (long k = 0; k <= n; ++k) nodes_.push_back(source.calcAt(start_m + k * spacing_m));
+}
+
+ProfilePoint TabulatedProfile::calcAt(double s_m) const {
+  const double x = (s_m - start_m_) / spacing_m_;
+  const long last = static_cast<long>(nodes_.size()) - 1;
+  if (x < 0.0) return {nodes_.front().z_m, 0.0, 0.0};
+  if (x > last) return {nodes_.back().z_m, 0.0, 0.0};
+  const long k = std::min(static_cast<long>(x), last - 1);
+  const double u = x - k, h = spacing_m_;
+  const ProfilePoint& a = nodes_[k];
+  const ProfilePoint& b = nodes_[k + 1];
+  // Quintic in u through value, slope and curvature at both nodes (scaled to u).
+  const double p0 = a.z_m, p1 = a.slope * h, p2 = a.curvature_per_m * h * h;
+  const double q0 = b.z_m, q1 = b.slope * h, q2 = b.curvature_per_m * h * h;
+  const double c3 = 10 * (q0 - p0) - 6 * p1 - 4 * q1 - 1.5 * p2 + 0.5 * q2;
+  const double c4 = -15 * (q0 - p0) + 8 * p1 + 7 * q1 + 1.5 * p2 - q2;
+  const double c5 = 6 * (q0 - p0) - 3 * p1 - 3 * q1 - 0.5 * p2 + 0.5 * q2;
+  const double c2 = 0.5 * p2;
+  const double z = p0 + u * (p1 + u * (c2 + u * (c3 + u * (c4 + u * c5))));
+  const double dz = p1 + u * (2 * c2 + u * (3 * c3 + u * (4 * c4 + u * 5 * c5)));
+  const double ddz = 2 * c2 + u * (6 * c3 + u * (12 * c4 + u * 20 * c5));
+  return {z, dz / h, ddz / (h * h)};
+}
+
 std::vector<double> calcWheelsetOffsets(const VehicleDescription& vehicle) {
   std::vector<double> x;
   for (const Body& body : vehicle.bodies)

@@ -52,6 +52,20 @@ class SumOfSinesProfile : public TrackProfile {
   std::vector<Component> components_;
 };
 
+// Another profile sampled on a uniform grid (z, dz/ds, d2z/ds2 at each node) and evaluated by
+// quintic Hermite interpolation, which matches value, slope and curvature at both ends of each
+// interval: cheap to evaluate whatever the source, and the form random and measured profiles take.
+// Outside the grid the end values are held.
+class TabulatedProfile : public TrackProfile {
+ public:
+  TabulatedProfile(const TrackProfile& source, double start_m, double end_m, double spacing_m);
+  ProfilePoint calcAt(double s_m) const override;
+
+ private:
+  double start_m_, spacing_m_;
+  std::vector<ProfilePoint> nodes_;
+};
+
 // A rise of `height` centred at distance `start + ramp_length / 2`, smoothed by a Gaussian:
 // z = h (1 + erf(2 (s - s_mid) / ramp_length)) / 2, which climbs from 8 % to 92 % of the height
 // over the ramp length. Every derivative is continuous, so neither engine's interpolation meets

@@ -70,3 +70,22 @@ TEST(WheelsetExcitation, EachWheelsetSeesTheProfileDelayedByItsOffset) {
 
 }  // namespace
 }  // namespace railsim
+
+namespace railsim {
+namespace {
+
+TEST(TrackProfile, TabulatedReproducesItsSourceAndIsExactAtNodes) {
+  const SumOfSinesProfile source = SumOfSinesProfile::makeBroadband(55.6, 0.463, 24, 2e-3);
+  const TabulatedProfile table(source, -10.0, 100.0, 0.02);
+  for (double s : {-10.0, 0.0, 3.14, 17.071, 55.555, 99.99}) {
+    const ProfilePoint a = source.calcAt(s), b = table.calcAt(s);
+    EXPECT_NEAR(b.z_m, a.z_m, 1e-9) << s;  // of a 2 mm profile
+    EXPECT_NEAR(b.slope, a.slope, 1e-7) << s;
+    EXPECT_NEAR(b.curvature_per_m, a.curvature_per_m, 1e-4) << s;  // curvatures ~0.4 1/m
+  }
+  EXPECT_NEAR(table.calcAt(0.4).z_m, source.calcAt(0.4).z_m, 1e-17);  // a node
+  EXPECT_EQ(table.calcAt(500.0).slope, 0.0);                          // held beyond the grid
+}
+
+}  // namespace
+}  // namespace railsim
