@@ -4,6 +4,7 @@
 // realization and one state-space step, to say where the time goes.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -92,10 +93,24 @@ void BM_StateSpaceStep(benchmark::State& state) {
   state.SetLabel("config" + std::to_string(state.range(0)));
 }
 
+// One wheelset-motion evaluation of each input, at the times a 1 kHz simulation asks for.
+void BM_InputEvaluation(benchmark::State& state) {
+  const VehicleDescription vehicle = loadVehicle(modelPath(1));
+  const auto input = makeInput(state.range(0), vehicle);
+  long k = 0;
+  for (auto _ : state) {
+    const WheelsetMotion m = input->calcMotion(k & 3, std::fmod(1e-3 * (k >> 2), kDuration_s));
+    benchmark::DoNotOptimize(m);
+    ++k;
+  }
+  state.SetLabel(state.range(0) == 0 ? "harmonic" : "sines-0.5-60Hz tabulated");
+}
+
 BENCHMARK(BM_StateSpace)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Simbody)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimbodyRealizeAcceleration)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StateSpaceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InputEvaluation)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace railsim
