@@ -15,6 +15,7 @@
 #include "statespace/state_space_simulator.h"
 
 namespace railsim {
+namespace {
 
 TimeHistory runSimulation(const std::string& engine, const VehicleDescription& vehicle,
                           const StateSpaceModel& model, const WheelsetExcitation& excitation,
@@ -26,6 +27,8 @@ TimeHistory runSimulation(const std::string& engine, const VehicleDescription& v
   return StateSpaceSimulator(model, vehicle, options.output_interval_s)
       .simulate(excitation, options);
 }
+
+}  // namespace
 
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out) {
   std::set<std::string> known = {"--engine",   "--duration", "--dt",

@@ -39,27 +39,16 @@ std::vector<Slot> mapLayout(const SimbodyVehicle& vehicle, const StateSpaceModel
   const std::vector<Coordinate>& free = layout.getFreeCoordinates();
   std::vector<Slot> velocities, positions;
   for (const Coordinate& c : free) {
-    switch (c.kind) {
-      case Coordinate::Kind::kBounce: {
-        const SimTK::MobilizedBody& m = vehicle.getBounceMobilizer(c.body);
-        positions.push_back({Slot::Kind::kQ, m.getFirstQIndex(state)});
-        velocities.push_back({Slot::Kind::kU, m.getFirstUIndex(state)});
-        break;
-      }
-      case Coordinate::Kind::kPitch: {
-        const SimTK::MobilizedBody& m = vehicle.getPitchMobilizer(c.body);
-        positions.push_back({Slot::Kind::kQ, m.getFirstQIndex(state)});
-        velocities.push_back({Slot::Kind::kU, m.getFirstUIndex(state)});
-        break;
-      }
-      case Coordinate::Kind::kBending: {
-        const ModalBeamImpl& b = vehicle.getBeamOfBody(c.body);
-        positions.push_back({Slot::Kind::kZ, b.getFirstZIndex() + c.mode});
-        velocities.push_back({Slot::Kind::kZ, b.getFirstZIndex() + b.getNumModes() + c.mode});
-        break;
-      }
-      case Coordinate::Kind::kWheelsetBounce:
-        break;
+    if (c.kind == Coordinate::Kind::kBending) {
+      const ModalBeamImpl& b = vehicle.getBeamOfBody(c.body);
+      positions.push_back({Slot::Kind::kZ, b.getFirstZIndex() + c.mode});
+      velocities.push_back({Slot::Kind::kZ, b.getFirstZIndex() + b.getNumModes() + c.mode});
+    } else {
+      const SimTK::MobilizedBody& m = c.kind == Coordinate::Kind::kBounce
+                                          ? vehicle.getBounceMobilizer(c.body)
+                                          : vehicle.getPitchMobilizer(c.body);
+      positions.push_back({Slot::Kind::kQ, m.getFirstQIndex(state)});
+      velocities.push_back({Slot::Kind::kU, m.getFirstUIndex(state)});
     }
   }
   std::vector<Slot> slots = velocities;

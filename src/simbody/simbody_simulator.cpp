@@ -39,21 +39,15 @@ class Recorder {
 
  private:
   double calcCoordinate(const SimTK::State& state, const Coordinate& c, bool acceleration) const {
-    switch (c.kind) {
-      case Coordinate::Kind::kBounce: {
-        const SimTK::MobilizedBody& m = vehicle_.getBounceMobilizer(c.body);
-        return acceleration ? m.getOneUDot(state, 0) : m.getOneQ(state, 0);
-      }
-      case Coordinate::Kind::kPitch: {
-        const SimTK::MobilizedBody& m = vehicle_.getPitchMobilizer(c.body);
-        return acceleration ? m.getOneUDot(state, 0) : m.getOneQ(state, 0);
-      }
-      default: {
-        const ModalBeamImpl& beam = vehicle_.getBeamOfBody(c.body);
-        return acceleration ? beam.getModalAcceleration(state, c.mode)
-                            : beam.getModalPosition(state, c.mode);
-      }
+    if (c.kind == Coordinate::Kind::kBending) {
+      const ModalBeamImpl& beam = vehicle_.getBeamOfBody(c.body);
+      return acceleration ? beam.getModalAcceleration(state, c.mode)
+                          : beam.getModalPosition(state, c.mode);
     }
+    const SimTK::MobilizedBody& m = c.kind == Coordinate::Kind::kBounce
+                                        ? vehicle_.getBounceMobilizer(c.body)
+                                        : vehicle_.getPitchMobilizer(c.body);
+    return acceleration ? m.getOneUDot(state, 0) : m.getOneQ(state, 0);
   }
 
   const SimbodyVehicle& vehicle_;

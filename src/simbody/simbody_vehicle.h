@@ -40,8 +40,8 @@ class SimbodyVehicle {
   // The default state at equilibrium, realized to Stage::Model (topology realized once here).
   const SimTK::State& getDefaultState() const { return default_state_; }
 
-  // One entry per description body: the mobilized body carrying its mass (-1 style invalid
-  // handles never occur: every body is mobilized).
+  // Per description body: the mobilized body that carries its mass (the pitch pin of a free
+  // body, the slider of a wheelset).
   const SimTK::MobilizedBody& getBody(int body) const { return bodies_[body]; }
   // For free bodies the bounce slider (whose q is z) and the pitch pin (whose q is theta).
   const SimTK::MobilizedBody& getBounceMobilizer(int body) const { return bounce_[body]; }

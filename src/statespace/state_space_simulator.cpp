@@ -1,5 +1,7 @@
 #include "statespace/state_space_simulator.h"
 
+#include "analysis/output_channels.h"
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
@@ -24,20 +26,16 @@ StateSpaceSimulator::StateSpaceSimulator(const StateSpaceModel& model,
   augmented.block(0, n, n, m) = b * step_s;
   for (int j = 0; j < 3; ++j) augmented.block(n + j * m, n + (j + 1) * m, m, m).setIdentity();
   const Eigen::MatrixXd exponential = augmented.exp();
-  phi_ = exponential.topLeftCorner(n, n);
+  const Eigen::MatrixXd phi = exponential.topLeftCorner(n, n);
   Eigen::MatrixXd g[4];
   const double factorial[4] = {1, 1, 2, 6};
   for (int j = 0; j < 4; ++j) g[j] = factorial[j] * exponential.block(0, n + j * m, n, m);
 
   // Cubic Hermite in sigma: u = u0 + (h u0') sigma + (3(u1-u0) - 2 h u0' - h u1') sigma^2
   //                           + (2(u0-u1) + h u0' + h u1') sigma^3.
-  gamma_.resize(n, 4 * m);
-  gamma_.middleCols(0, m) = g[0] - 3 * g[2] + 2 * g[3];
-  gamma_.middleCols(m, m) = g[1] - 2 * g[2] + g[3];
-  gamma_.middleCols(2 * m, m) = 3 * g[2] - 2 * g[3];
-  gamma_.middleCols(3 * m, m) = -g[2] + g[3];
   step_map_.resize(n, n + 4 * m);
-  step_map_ << phi_, gamma_;
+  step_map_ << phi, g[0] - 3 * g[2] + 2 * g[3], g[1] - 2 * g[2] + g[3], 3 * g[2] - 2 * g[3],
+      -g[2] + g[3];
   output_map_ = calcOutputMap();
 }
 

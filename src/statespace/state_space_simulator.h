@@ -9,7 +9,6 @@
 
 #include <Eigen/Dense>
 
-#include "analysis/output_channels.h"
 #include "analysis/simulation_options.h"
 #include "analysis/time_history.h"
 #include "model/vehicle_description.h"
@@ -32,7 +31,9 @@ class StateSpaceSimulator {
 
   // One step from v with the inputs w at both ends; exposed for benchmarks and tests.
   Eigen::VectorXd step(const Eigen::VectorXd& v, const Eigen::VectorXd& w) const {
-    return phi_ * v + gamma_ * w;
+    Eigen::VectorXd p(v.size() + w.size());
+    p << v, w;
+    return step_map_ * p;
   }
 
  private:
@@ -45,9 +46,8 @@ class StateSpaceSimulator {
   const StateSpaceModel& model_;
   const VehicleDescription& vehicle_;
   double step_s_;
-  Eigen::MatrixXd phi_;         // e^{A h}
-  Eigen::MatrixXd gamma_;       // n_v by 4 n_u, acting on w = [u_k; h u_k'; u_{k+1}; h u_{k+1}']
-  Eigen::MatrixXd step_map_;    // [phi gamma], acting on [v; w]
+  // [e^{A h} Gamma], acting on [v; w] with w = [u_k; h u_k'; u_{k+1}; h u_{k+1}'].
+  Eigen::MatrixXd step_map_;
   Eigen::MatrixXd output_map_;  // channels after time_s, acting on [v; u; h u']
 };
 
