@@ -13,8 +13,8 @@ if [[ "$job" != run && "$job" != test ]]; then
 fi
 
 # Build tools and the Debian packages the build needs (README.md says why each is there).
-packages=(g++ make cmake libeigen3-dev libsimbody-dev liburdfdom-dev libtinyxml-dev
-          libtinyxml2-dev libconsole-bridge-dev libgtest-dev libbenchmark-dev)
+packages=(g++ make cmake pkg-config libeigen3-dev libsimbody-dev liburdfdom-dev libtinyxml-dev
+          libtinyxml2-dev libconsole-bridge-dev libgtest-dev libbenchmark-dev libfftw3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -12,13 +12,15 @@ add_library(railsim_core STATIC
   analysis/output_channels.cpp
   analysis/frequency_response.cpp
   analysis/engine_comparison.cpp
+  analysis/spectrum.cpp
   analysis/modal_analysis.cpp
   io/atomic_file.cpp
   io/mode_report.cpp
 )
 target_include_directories(railsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(railsim_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(railsim_core PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 ${urdfdom_LIBRARIES})
+target_link_libraries(railsim_core PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 PkgConfig::FFTW3
+                      ${urdfdom_LIBRARIES})
 
 # The Simbody engine. Simbody's imported targets put its headers on the system include path, and
 # none of these files may be compiled with -DNDEBUG (see the top-level CMakeLists.txt).

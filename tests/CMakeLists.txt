@@ -11,6 +11,7 @@ add_executable(railsim_tests
   track/track_profile_test.cpp
   statespace/state_space_simulator_test.cpp
   analysis/engine_comparison_test.cpp
+  analysis/spectrum_test.cpp
 )
 target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody GTest::gtest_main)
 target_include_directories(railsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

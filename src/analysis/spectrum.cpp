@@ -1,0 +1,90 @@
+#include "analysis/spectrum.h"
+
+#include <fftw3.h>
+
+#include <cmath>
+#include <algorithm>
+#include <stdexcept>
+
+namespace railsim {
+namespace {
+
+// FFTW's buffers and plan, released together.
+class RealFft {
+ public:
+  explicit RealFft(size_t n)
+      : in_(fftw_alloc_real(n)),
+        out_(fftw_alloc_complex(n / 2 + 1)),
+        plan_(fftw_plan_dft_r2c_1d(static_cast<int>(n), in_, out_, FFTW_ESTIMATE)) {}
+  ~RealFft() {
+    fftw_destroy_plan(plan_);
+    fftw_free(in_);
+    fftw_free(out_);
+  }
+  RealFft(const RealFft&) = delete;
+  RealFft& operator=(const RealFft&) = delete;
+
+  double* input() { return in_; }
+  void execute() { fftw_execute(plan_); }
+  double power(size_t k) const { return out_[k][0] * out_[k][0] + out_[k][1] * out_[k][1]; }
+
+ private:
+  double* in_;
+  fftw_complex* out_;
+  fftw_plan plan_;
+};
+
+std::vector<double> makeWindow(size_t n, WelchOptions::Window window) {
+  std::vector<double> w(n, 1.0);
+  if (window == WelchOptions::Window::kHann)
+    for (size_t k = 0; k < n; ++k) w[k] = 0.5 - 0.5 * std::cos(2.0 * M_PI * k / n);  // periodic
+  return w;
+}
+
+}  // namespace
+
+Spectrum calcWelchPsd(const std::vector<double>& signal, double sample_rate_Hz,
+                      const WelchOptions& options) {
+  const size_t n = options.segment_length;
+  if (n < 2 || n > signal.size())
+    throw std::invalid_argument("Welch segment length must be between 2 and the signal length");
+  if (!(options.overlap >= 0.0 && options.overlap < 1.0))
+    throw std::invalid_argument("Welch overlap must be in [0, 1)");
+  if (!(sample_rate_Hz > 0.0)) throw std::invalid_argument("sample rate must be > 0");
+  const size_t hop = std::max<size_t>(1, static_cast<size_t>(std::lround(n * (1.0 - options.overlap))));
+  const std::vector<double> window = makeWindow(n, options.window);
+  double window_power = 0.0;
+  for (double w : window) window_power += w * w;
+
+  RealFft fft(n);
+  Spectrum result;
+  result.psd.assign(n / 2 + 1, 0.0);
+  size_t segments = 0;
+  for (size_t start = 0; start + n <= signal.size(); start += hop, ++segments) {
+    double mean = 0.0;
+    for (size_t k = 0; k < n; ++k) mean += signal[start + k];
+    mean /= n;
+    for (size_t k = 0; k < n; ++k) fft.input()[k] = (signal[start + k] - mean) * window[k];
+    fft.execute();
+    for (size_t k = 0; k <= n / 2; ++k) result.psd[k] += fft.power(k);
+  }
+  for (size_t k = 0; k <= n / 2; ++k) {
+    const bool edge = k == 0 || (n % 2 == 0 && k == n / 2);
+    result.psd[k] *= (edge ? 1.0 : 2.0) / (sample_rate_Hz * window_power * segments);
+    result.frequency_Hz.push_back(k * sample_rate_Hz / n);
+  }
+  return result;
+}
+
+double calcRms(const std::vector<double>& signal, size_t first) {
+  if (first >= signal.size()) throw std::invalid_argument("RMS of an empty range");
+  double sum = 0.0;
+  for (size_t k = first; k < signal.size(); ++k) sum += signal[k] * signal[k];
+  return std::sqrt(sum / (signal.size() - first));
+}
+
+double calcVariationPercent(double rms_passive, double rms_controlled) {
+  return 100.0 * (rms_passive - rms_controlled) / rms_passive;
+}
+
+}  // namespace railsim
