@@ -8,6 +8,7 @@ add_library(railsim_core STATIC
   statespace/state_space_model.cpp
   statespace/state_space_simulator.cpp
   track/track_profile.cpp
+  track/track_spectrum.cpp
   analysis/time_history.cpp
   analysis/output_channels.cpp
   analysis/frequency_response.cpp

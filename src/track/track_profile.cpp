@@ -68,6 +68,13 @@ TabulatedProfile::TabulatedProfile(const TrackProfile& source, double start_m, d
   for (long k = 0; k <= n; ++k) nodes_.push_back(source.calcAt(start_m + k * spacing_m));
 }
 
+TabulatedProfile::TabulatedProfile(double start_m, double spacing_m,
+                                   std::vector<ProfilePoint> nodes)
+    : start_m_(start_m), spacing_m_(spacing_m), nodes_(std::move(nodes)) {
+  if (!(spacing_m > 0.0) || nodes_.size() < 2)
+    throw std::invalid_argument("tabulated profile needs spacing > 0 and two nodes");
+}
+
 ProfilePoint TabulatedProfile::calcAt(double s_m) const {
   const double x = (s_m - start_m_) / spacing_m_;
   const long last = static_cast<long>(nodes_.size()) - 1;

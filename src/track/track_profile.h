@@ -59,6 +59,8 @@ class SumOfSinesProfile : public TrackProfile {
 class TabulatedProfile : public TrackProfile {
  public:
   TabulatedProfile(const TrackProfile& source, double start_m, double end_m, double spacing_m);
+  // From nodes already computed: node k at start + k spacing. Throws for fewer than 2 nodes.
+  TabulatedProfile(double start_m, double spacing_m, std::vector<ProfilePoint> nodes);
   ProfilePoint calcAt(double s_m) const override;
 
  private:
