@@ -1,7 +1,9 @@
 #include <cmath>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 
+#include "analysis/spectrum.h"
 #include "analysis/time_history.h"
 #include "cli/arguments.h"
 #include "cli/commands.h"
@@ -28,6 +30,31 @@ TimeHistory runSimulation(const std::string& engine, const VehicleDescription& v
       .simulate(excitation, options);
 }
 
+// FILE for one speed; FILE with "_<speed>kmh" before its extension for several.
+std::string csvPathForSpeed(const std::string& path, double speed_m_s, bool several) {
+  if (!several) return path;
+  const size_t dot = path.find_last_of('.');
+  const size_t slash = path.find_last_of('/');
+  const bool has_extension =
+      dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  std::ostringstream suffix;
+  suffix << "_" << std::lround(speed_m_s * 3.6) << "kmh";
+  return has_extension ? path.substr(0, dot) + suffix.str() + path.substr(dot)
+                       : path + suffix.str();
+}
+
+void printSummary(const TimeHistory& history, std::ostream& out) {
+  out << std::left << std::setw(32) << "channel" << std::right << std::setw(16) << "peak |x|"
+      << std::setw(16) << "rms"
+      << "\n";
+  for (size_t c = 1; c < history.names.size(); ++c) {
+    double peak = 0.0;
+    for (double x : history.columns[c]) peak = std::max(peak, std::abs(x));
+    out << std::left << std::setw(32) << history.names[c] << std::right << std::setw(16)
+        << std::setprecision(6) << peak << std::setw(16) << calcRms(history.columns[c]) << "\n";
+  }
+}
+
 }  // namespace
 
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out) {
@@ -43,30 +70,36 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   options.duration_s = getPositive(args, "--duration", 5.0);
   options.output_interval_s = getPositive(args, "--dt", 1e-3);
   options.accuracy = getPositive(args, "--accuracy", options.accuracy);
+  const std::vector<double> speeds = getSpeeds(args);
   LoadOptions load;
   load.bending_modes = args.getInt("--modes", 0, 1, 10);
   const std::string& path = args.positional()[0];
   const VehicleDescription vehicle = loadVehicle(path, load);
   const StateSpaceModel model(vehicle);
-  const auto excitation = makeExcitation(args, vehicle);
+  // One profile for every speed: a random one is synthesized once, from the seed.
+  const double fastest = *std::max_element(speeds.begin(), speeds.end());
+  const TrackInput track = makeTrackInput(args, vehicle, fastest * options.duration_s);
 
-  const TimeHistory history = runSimulation(engine, vehicle, model, *excitation, options);
-  out << "railsim simulate " << path << ": " << engine << " engine, " << history.getNumSamples()
-      << " samples over " << options.duration_s << " s\n\n";
-  out << std::left << std::setw(32) << "channel" << std::right << std::setw(16) << "peak |x|"
-      << std::setw(16) << "rms"
-      << "\n";
-  for (size_t c = 1; c < history.names.size(); ++c) {
-    double peak = 0.0, sum = 0.0;
-    for (double x : history.columns[c]) peak = std::max(peak, std::abs(x)), sum += x * x;
-    out << std::left << std::setw(32) << history.names[c] << std::right << std::setw(16)
-        << std::setprecision(6) << peak << std::setw(16) << std::sqrt(sum / history.getNumSamples())
-        << "\n";
+  // Run every speed before writing anything, so that a failure leaves no partial output.
+  std::vector<TimeHistory> histories;
+  for (double speed : speeds) {
+    const ProfileExcitation excitation(track.profile, speed, calcWheelsetOffsets(vehicle),
+                                       track.front_start_m);
+    histories.push_back(runSimulation(engine, vehicle, model, excitation, options));
   }
-  if (args.has("--csv")) {
-    writeFileAtomically(args.get("--csv"), formatTimeHistoryCsv(history));
-    out << "\nwrote " << args.get("--csv") << "\n";
+  for (size_t i = 0; i < speeds.size(); ++i) {
+    out << "railsim simulate " << path << ": " << engine << " engine, "
+        << std::lround(speeds[i] * 3.6) << " km/h, " << histories[i].getNumSamples()
+        << " samples over " << options.duration_s << " s\n\n";
+    printSummary(histories[i], out);
+    out << "\n";
   }
+  if (args.has("--csv"))
+    for (size_t i = 0; i < speeds.size(); ++i) {
+      const std::string csv = csvPathForSpeed(args.get("--csv"), speeds[i], speeds.size() > 1);
+      writeFileAtomically(csv, formatTimeHistoryCsv(histories[i]));
+      out << "wrote " << csv << "\n";
+    }
   return 0;
 }
 

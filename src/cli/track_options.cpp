@@ -1,40 +1,82 @@
 #include "cli/track_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
+
+#include "track/track_spectrum.h"
 
 namespace railsim {
+namespace {
 
-double getPositive(const Arguments& args, const std::string& option, double fallback) {
-  if (!args.has(option)) return fallback;
-  const std::string text = args.get(option);
+double parsePositive(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(value) || !(value > 0.0))
-    throw UsageError("option " + option + " expects a positive number, got \"" + text + "\"");
+    throw UsageError("option " + option + " expects positive numbers, got \"" + text + "\"");
   return value;
 }
 
-std::unique_ptr<ProfileExcitation> makeExcitation(const Arguments& args,
-                                                  const VehicleDescription& vehicle) {
+std::vector<double> getList(const Arguments& args, const std::string& option,
+                            const std::string& fallback) {
+  std::vector<double> values;
+  std::istringstream in(args.get(option, fallback));
+  for (std::string item; std::getline(in, item, ',');)
+    values.push_back(parsePositive(option, item));
+  if (values.empty()) throw UsageError("option " + option + " expects a value");
+  return values;
+}
+
+}  // namespace
+
+double getPositive(const Arguments& args, const std::string& option, double fallback) {
+  return args.has(option) ? parsePositive(option, args.get(option)) : fallback;
+}
+
+std::vector<double> getSpeeds(const Arguments& args) {
+  std::vector<double> speeds = getList(args, "--speed", "100");
+  for (double& v : speeds) v /= 3.6;
+  return speeds;
+}
+
+TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
+                          double travel_m) {
   const std::string input = args.get("--input", "harmonic");
-  const double speed_m_s = getPositive(args, "--speed", 100.0) / 3.6;
-  std::shared_ptr<const TrackProfile> profile;
-  if (input == "harmonic") {
-    profile = std::make_shared<HarmonicProfile>(getPositive(args, "--wavelength", 10.86),
-                                                getPositive(args, "--amplitude", 1e-3));
-  } else if (input == "step") {
-    // The front wheelset reaches the start of the ramp after 0.1 s.
-    profile = std::make_shared<StepProfile>(getPositive(args, "--height", 0.01),
-                                            getPositive(args, "--ramp", 1.0), 0.1 * speed_m_s);
-  } else if (input == "sines") {
-    // 24 sines from 55.6 m to 0.463 m: 0.5-60 Hz at 100 km/h; amplitude of the longest.
-    profile = std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
-        100.0 / 3.6 / 0.5, 100.0 / 3.6 / 60.0, 24, getPositive(args, "--amplitude", 2e-3)));
-  } else {
-    throw UsageError("--input expects harmonic, step or sines, got \"" + input + "\"");
+  if (input == "harmonic")
+    return {std::make_shared<HarmonicProfile>(getPositive(args, "--wavelength", 10.86),
+                                              getPositive(args, "--amplitude", 1e-3))};
+  if (input == "step")  // the ramp starts 3 m ahead of the front wheelset
+    return {std::make_shared<StepProfile>(getPositive(args, "--height", 0.01),
+                                          getPositive(args, "--ramp", 1.0), 3.0)};
+  if (input == "sines")  // 24 sines, 55.6 m to 0.463 m (0.5-60 Hz at 100 km/h)
+    return {std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
+        100.0 / 3.6 / 0.5, 100.0 / 3.6 / 60.0, 24, getPositive(args, "--amplitude", 2e-3)))};
+  TrackSpectrum spectrum;
+  try {
+    spectrum = parseTrackSpectrum(input);
+  } catch (const std::invalid_argument&) {
+    throw UsageError(
+        "--input expects harmonic, step, sines, ore-b176-low or ore-b176-high, got \"" + input +
+        "\"");
   }
-  return std::make_unique<ProfileExcitation>(profile, speed_m_s, calcWheelsetOffsets(vehicle));
+  const std::vector<double> band = getList(args, "--band", "1,150");
+  if (band.size() != 2 || band[0] >= band[1])
+    throw UsageError("--band expects SHORTEST,LONGEST wavelengths in m, e.g. 1,150");
+  // Every wheelset starts on the profile; it covers the whole run and the longest wavelength.
+  const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
+  const double vehicle_length = *std::max_element(offsets.begin(), offsets.end());
+  ProfileSynthesis synthesis;
+  synthesis.shortest_wavelength_m = band[0];
+  synthesis.longest_wavelength_m = band[1];
+  synthesis.spacing_m = std::min(0.05, band[0] / 20.0);
+  // A fixed period (10 km, or whole multiples of it for longer runs) keeps the profile the same for
+  // every speed and every run with the same seed.
+  const double needed = std::max(vehicle_length + travel_m + 10.0, 2.0 * band[1]);
+  synthesis.length_m = 10000.0 * std::ceil(needed / 10000.0);
+  synthesis.seed = static_cast<unsigned>(getPositive(args, "--seed", 1.0));
+  return {std::make_shared<TabulatedProfile>(synthesizeTrackProfile(spectrum, synthesis)),
+          vehicle_length + 5.0};
 }
 
 }  // namespace railsim

@@ -1,8 +1,9 @@
-// The track input named on a command line: --input harmonic|step with its parameters, and the
-// speed (km/h, as the thesis states speeds).
+// The track input named on a command line: --input harmonic|step|sines|ore-b176-low|ore-b176-high
+// with its parameters, and the speeds (km/h, as the thesis states speeds).
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "cli/arguments.h"
 #include "model/vehicle_description.h"
@@ -10,13 +11,23 @@
 
 namespace railsim {
 
-// Options read: --input, --speed, --wavelength, --amplitude, --height, --ramp. Throws UsageError.
-std::unique_ptr<ProfileExcitation> makeExcitation(const Arguments& args,
-                                                  const VehicleDescription& vehicle);
+// One profile for every speed of a run, and where along it the front wheelset starts.
+struct TrackInput {
+  std::shared_ptr<const TrackProfile> profile;
+  double front_start_m = 0.0;
+};
 
-// The option names makeExcitation reads, for Arguments' list of known options.
-inline const char* const kTrackOptions[] = {"--input",     "--speed",  "--wavelength",
-                                            "--amplitude", "--height", "--ramp"};
+// Options read: --input, --wavelength, --amplitude, --height, --ramp, --seed, --band. A random
+// profile is synthesized once, long enough for `travel_m` of running. Throws UsageError.
+TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
+                          double travel_m);
+
+// --speed as a comma-separated list of km/h (default 100), returned in m/s.
+std::vector<double> getSpeeds(const Arguments& args);
+
+// The option names read above, for Arguments' list of known options.
+inline const char* const kTrackOptions[] = {"--input",  "--speed", "--wavelength", "--amplitude",
+                                            "--height", "--ramp",  "--seed",       "--band"};
 
 // A positive number option, or `fallback` when absent. Throws UsageError.
 double getPositive(const Arguments& args, const std::string& option, double fallback);

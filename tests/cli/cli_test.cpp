@@ -92,6 +92,18 @@ TEST_F(CliTest, SimulateWritesTheChannels) {
   }
 }
 
+TEST_F(CliTest, RandomTrackIsTheSameForEverySpeedAndRun) {
+  const std::string model = test::sourcePath("models/config1.urdf");
+  const std::string both = (dir_ / "both.csv").string(), one = (dir_ / "one.csv").string();
+  const std::string common = " --input ore-b176-high --seed 5 --duration 1 --csv ";
+  ASSERT_EQ(run("simulate " + model + " --speed 80,130" + common + both).status, 0);
+  ASSERT_EQ(run("simulate " + model + " --speed 130" + common + one).status, 0);
+  const std::string at_130 = test::readText((dir_ / "both_130kmh.csv").string());
+  EXPECT_FALSE(at_130.empty());
+  EXPECT_EQ(at_130, test::readText(one));
+  EXPECT_NE(test::readText((dir_ / "both_80kmh.csv").string()), at_130);
+}
+
 TEST_F(CliTest, UsageErrors) {
   EXPECT_EQ(run("").status, 2);
   EXPECT_EQ(run("fly").status, 2);
@@ -101,6 +113,8 @@ TEST_F(CliTest, UsageErrors) {
   EXPECT_EQ(run("modes " + model + " --engine ode45").status, 2);
   EXPECT_EQ(run("simulate " + model + " --input square").status, 2);
   EXPECT_EQ(run("simulate " + model + " --speed -5").status, 2);
+  EXPECT_EQ(run("simulate " + model + " --speed 80,,130").status, 2);
+  EXPECT_EQ(run("simulate " + model + " --input ore-b176-low --band 150,1").status, 2);
   EXPECT_EQ(run("validate").status, 2);
   EXPECT_EQ(run("--help").status, 0);
 }
