@@ -14,6 +14,7 @@ add_library(railsim_core STATIC
   analysis/frequency_response.cpp
   analysis/engine_comparison.cpp
   analysis/spectrum.cpp
+  analysis/frequency_sweeps.cpp
   analysis/modal_analysis.cpp
   io/atomic_file.cpp
   io/mode_report.cpp
@@ -42,6 +43,7 @@ add_executable(railsim
   cli/command_modes.cpp
   cli/command_simulate.cpp
   cli/command_validate.cpp
+  cli/command_frequency.cpp
   cli/track_options.cpp
 )
 target_link_libraries(railsim PRIVATE railsim_core railsim_simbody)

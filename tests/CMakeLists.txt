@@ -13,6 +13,7 @@ add_executable(railsim_tests
   statespace/state_space_simulator_test.cpp
   analysis/engine_comparison_test.cpp
   analysis/spectrum_test.cpp
+  analysis/frequency_sweeps_test.cpp
 )
 target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody GTest::gtest_main)
 target_include_directories(railsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

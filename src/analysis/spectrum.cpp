@@ -2,8 +2,8 @@
 
 #include <fftw3.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace railsim {
@@ -51,7 +51,8 @@ Spectrum calcWelchPsd(const std::vector<double>& signal, double sample_rate_Hz,
   if (!(options.overlap >= 0.0 && options.overlap < 1.0))
     throw std::invalid_argument("Welch overlap must be in [0, 1)");
   if (!(sample_rate_Hz > 0.0)) throw std::invalid_argument("sample rate must be > 0");
-  const size_t hop = std::max<size_t>(1, static_cast<size_t>(std::lround(n * (1.0 - options.overlap))));
+  const size_t hop =
+      std::max<size_t>(1, static_cast<size_t>(std::lround(n * (1.0 - options.overlap))));
   const std::vector<double> window = makeWindow(n, options.window);
   double window_power = 0.0;
   for (double w : window) window_power += w * w;

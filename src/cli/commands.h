@@ -13,6 +13,13 @@ int runModesCommand(const std::vector<std::string>& words, std::ostream& out);
 // railsim simulate MODEL [--engine E] [--input harmonic|step ...] [--duration S] [--csv FILE]
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out);
 
+// railsim frf MODEL (--speed KMH | --wavelength M) [--fmin F] [--fmax F] [--points N] [--csv FILE]
+int runFrfCommand(const std::vector<std::string>& words, std::ostream& out);
+// railsim critical MODEL [--band S,L] [--points N] [--csv FILE]
+int runCriticalCommand(const std::vector<std::string>& words, std::ostream& out);
+// railsim airspring MODEL [--fmax F] [--points N] [--damping-factors a,b,...] [--csv FILE]
+int runAirSpringCommand(const std::vector<std::string>& words, std::ostream& out);
+
 // railsim validate MODEL [--modes N]; 0 when every comparison holds, 1 otherwise
 int runValidateCommand(const std::vector<std::string>& words, std::ostream& out);
 

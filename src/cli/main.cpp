@@ -14,7 +14,13 @@ constexpr const char* kUsage =
     "  railsim modes MODEL [--engine statespace|simbody] [--modes N] [--csv FILE]\n"
     "      natural frequencies, damping ratios and mode shapes of the state-space model or of\n"
     "      the numerically linearized Simbody model; --modes N overrides the number of carbody\n"
-    "      bending modes (1-10); --csv FILE also writes the table as CSV\n";
+    "      bending modes (1-10); --csv FILE also writes the table as CSV\n"
+    "  railsim simulate MODEL [--engine E] [--input I] [--speed KMH,...] [--duration S] [--csv F]\n"
+    "  railsim validate MODEL [--modes N]\n"
+    "  railsim frf MODEL (--speed KMH | --wavelength M) [--fmin F] [--fmax F] [--csv FILE]\n"
+    "  railsim critical MODEL [--band SHORTEST,LONGEST] [--csv FILE]\n"
+    "  railsim airspring MODEL [--fmax F] [--damping-factors a,b,...] [--csv FILE]\n"
+    "  (see README.md for every option)\n";
 
 }  // namespace
 
@@ -29,6 +35,9 @@ int main(int argc, char** argv) {
     if (words[0] == "modes") return railsim::runModesCommand(rest, std::cout);
     if (words[0] == "simulate") return railsim::runSimulateCommand(rest, std::cout);
     if (words[0] == "validate") return railsim::runValidateCommand(rest, std::cout);
+    if (words[0] == "frf") return railsim::runFrfCommand(rest, std::cout);
+    if (words[0] == "critical") return railsim::runCriticalCommand(rest, std::cout);
+    if (words[0] == "airspring") return railsim::runAirSpringCommand(rest, std::cout);
     throw railsim::UsageError("unknown command \"" + words[0] + "\"");
   } catch (const railsim::UsageError& e) {
     std::cerr << "railsim: " << e.what() << "\n" << kUsage;

@@ -104,6 +104,22 @@ TEST_F(CliTest, RandomTrackIsTheSameForEverySpeedAndRun) {
   EXPECT_NE(test::readText((dir_ / "both_80kmh.csv").string()), at_130);
 }
 
+TEST_F(CliTest, FrequencyCommandsWriteCsv) {
+  const std::string csv = (dir_ / "f.csv").string();
+  ASSERT_EQ(run("frf " + test::sourcePath("models/config1.urdf") +
+                " --wavelength 10.86 --points 50 --csv " + csv)
+                .status,
+            0);
+  std::string text = test::readText(csv);
+  EXPECT_EQ(text.rfind("frequency_Hz,speed_km_h,wavelength_m,amplitude_bogie_1.z", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 51);
+  ASSERT_EQ(run("critical " + test::sourcePath("models/config2.urdf") + " --csv " + csv).status, 0);
+  EXPECT_EQ(test::readText(csv).rfind("wavelength_m,\"carbody bounce", 0), 0u);
+  ASSERT_EQ(run("airspring " + test::sourcePath("models/config2.urdf") + " --csv " + csv).status,
+            0);
+  EXPECT_EQ(test::readText(csv).rfind("frequency_Hz,abs_H_c0.5,", 0), 0u);
+}
+
 TEST_F(CliTest, UsageErrors) {
   EXPECT_EQ(run("").status, 2);
   EXPECT_EQ(run("fly").status, 2);
@@ -116,6 +132,9 @@ TEST_F(CliTest, UsageErrors) {
   EXPECT_EQ(run("simulate " + model + " --speed 80,,130").status, 2);
   EXPECT_EQ(run("simulate " + model + " --input ore-b176-low --band 150,1").status, 2);
   EXPECT_EQ(run("validate").status, 2);
+  EXPECT_EQ(run("frf " + model).status, 2);  // needs --speed or --wavelength
+  EXPECT_EQ(run("frf " + model + " --speed 100 --fmin 30 --fmax 1").status, 2);
+  EXPECT_EQ(run("airspring " + model).status, 2);  // config 1 has no air spring
   EXPECT_EQ(run("--help").status, 0);
 }
 

@@ -1,0 +1,88 @@
+#include "analysis/frequency_sweeps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "analysis/frequency_response.h"
+#include "analysis/output_channels.h"
+#include "track/track_profile.h"
+
+namespace railsim {
+
+FrequencySweep calcFrequencySweep(const StateSpaceModel& model, const VehicleDescription& vehicle,
+                                  const std::vector<SweepPoint>& points) {
+  FrequencySweep sweep;
+  for (const Coordinate& c : model.getFreeCoordinates()) sweep.channels.push_back(c.name);
+  const std::vector<SupportPoint> supports = findSupportPoints(vehicle);
+  for (const SupportPoint& p : supports)
+    sweep.channels.push_back(vehicle.elements[p.element].name + (p.upper ? ".upper" : ".lower") +
+                             ".z");
+  const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
+  const int n_c = static_cast<int>(offsets.size()), n_f = model.getNumFree();
+  for (const SweepPoint& point : points) {
+    const double f = point.speed_m_s / point.wavelength_m;
+    // Wheelset k at distance p_k ahead of the rear one (thesis eq. 3.3.11, unit amplitude).
+    const Eigen::VectorXcd z = calcHarmonicWheelsetPhasors(offsets, point.wavelength_m, 1.0);
+    const Eigen::VectorXcd v0 = calcHarmonicResponse(model, 2 * M_PI * f, z);
+    Eigen::VectorXcd x(n_c + n_f);
+    x << z, v0.segment(model.displacementOffset(), n_f);
+    std::vector<std::complex<double>> row(x.data() + n_c, x.data() + n_c + n_f);
+    for (const SupportPoint& p : supports)
+      row.push_back(model.getEndJacobian(p.element, p.upper).cast<std::complex<double>>().dot(x));
+    sweep.frequency_Hz.push_back(f);
+    sweep.points.push_back(point);
+    sweep.response.push_back(std::move(row));
+  }
+  return sweep;
+}
+
+namespace {
+
+std::vector<double> spaceEvenly(double from, double to, int n) {
+  std::vector<double> values;
+  for (int k = 0; k < n; ++k) values.push_back(n > 1 ? from + (to - from) * k / (n - 1) : from);
+  return values;
+}
+
+}  // namespace
+
+std::vector<SweepPoint> makeSpeedSweep(double wavelength_m, double f_min_Hz, double f_max_Hz,
+                                       int n) {
+  std::vector<SweepPoint> points;
+  for (double f : spaceEvenly(f_min_Hz, f_max_Hz, n))
+    points.push_back({f * wavelength_m, wavelength_m});
+  return points;
+}
+
+std::vector<SweepPoint> makeWavelengthSweep(double speed_m_s, double f_min_Hz, double f_max_Hz,
+                                            int n) {
+  std::vector<SweepPoint> points;
+  for (double f : spaceEvenly(f_min_Hz, f_max_Hz, n)) points.push_back({speed_m_s, speed_m_s / f});
+  return points;
+}
+
+double calcBogieSpacing(const VehicleDescription& vehicle) {
+  std::set<int> bogies;
+  for (const SuspensionElement& e : vehicle.elements) {
+    if (vehicle.bodies[e.lower.body].role == BodyRole::kWheelset &&
+        vehicle.bodies[e.upper.body].role == BodyRole::kFree)
+      bogies.insert(e.upper.body);
+  }
+  if (bogies.size() < 2) return 0.0;
+  double lo = INFINITY, hi = -INFINITY;
+  for (int b : bogies) {
+    lo = std::min(lo, vehicle.bodies[b].com_position_m[0]);
+    hi = std::max(hi, vehicle.bodies[b].com_position_m[0]);
+  }
+  return hi - lo;
+}
+
+std::complex<double> calcAirSpringStiffness(const SuspensionElement& air, double omega_rad_s) {
+  const std::complex<double> damper(0.0, omega_rad_s * air.damping_N_s_per_m);
+  return air.stiffness_N_per_m +
+         air.upper_stiffness_N_per_m * (air.lower_stiffness_N_per_m + damper) /
+             (air.lower_stiffness_N_per_m + air.upper_stiffness_N_per_m + damper);
+}
+
+}  // namespace railsim

@@ -1,0 +1,48 @@
+// The frequency-domain studies of thesis sections 3.3.3 and 3.4.5 built on calcHarmonicResponse:
+// track-to-vehicle frequency responses along a sweep (fixed speed with the wavelength varied,
+// Fig. 3.9; fixed wavelength with the speed varied, Fig. 3.10, 3.21), the critical-velocity map
+// (Fig. 3.8, 3.20) and the Nishimura air spring's own response (eq. 3.4.5, Fig. 3.16, 3.17).
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "model/vehicle_description.h"
+#include "statespace/state_space_model.h"
+
+namespace railsim {
+
+struct SweepPoint {
+  double speed_m_s;
+  double wavelength_m;
+};
+
+// Per point: the response of every free coordinate and of every support point to a unit-amplitude
+// harmonic track (per metre of track amplitude), with the wheelbase phase delays.
+struct FrequencySweep {
+  std::vector<std::string> channels;  // free coordinates, then "<element>.<end>.z"
+  std::vector<double> frequency_Hz;
+  std::vector<SweepPoint> points;
+  std::vector<std::vector<std::complex<double>>> response;  // [point][channel]
+};
+
+FrequencySweep calcFrequencySweep(const StateSpaceModel& model, const VehicleDescription& vehicle,
+                                  const std::vector<SweepPoint>& points);
+
+// n points with the frequency spaced evenly from f_min to f_max at a fixed speed (wavelength
+// v / f) or at a fixed wavelength (speed f lambda).
+std::vector<SweepPoint> makeSpeedSweep(double wavelength_m, double f_min_Hz, double f_max_Hz,
+                                       int n);
+std::vector<SweepPoint> makeWavelengthSweep(double speed_m_s, double f_min_Hz, double f_max_Hz,
+                                            int n);
+
+// Distance between the outermost bogie centres (2a for the thesis's vehicles); 0 with fewer than
+// two bogies (free bodies joined to wheelsets).
+double calcBogieSpacing(const VehicleDescription& vehicle);
+
+// The Nishimura air spring's dynamic stiffness H(W) = F / dL magnitude (eq. 3.4.3-3.4.4):
+// H = k + k_U (k_L + j W c) / (k_L + k_U + j W c); k_eq = Re H, c_eq = Im H / W.
+std::complex<double> calcAirSpringStiffness(const SuspensionElement& air, double omega_rad_s);
+
+}  // namespace railsim

@@ -1,0 +1,194 @@
+// The frequency-domain commands: railsim frf, railsim critical, railsim airspring.
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/frequency_sweeps.h"
+#include "analysis/modal_analysis.h"
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/track_options.h"
+#include "io/atomic_file.h"
+#include "model/model_error.h"
+#include "model/model_loader.h"
+#include "statespace/state_space_model.h"
+
+namespace railsim {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+VehicleDescription loadForCommand(const Arguments& args, const char* command) {
+  if (args.positional().size() != 1)
+    throw UsageError(std::string(command) + " expects one MODEL file");
+  LoadOptions load;
+  load.bending_modes = args.getInt("--modes", 0, 1, 10);
+  return loadVehicle(args.positional()[0], load);
+}
+
+void writeCsvIfAsked(const Arguments& args, const std::string& text, std::ostream& out) {
+  if (!args.has("--csv")) return;
+  writeFileAtomically(args.get("--csv"), text);
+  out << "\nwrote " << args.get("--csv") << "\n";
+}
+
+}  // namespace
+
+int runFrfCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(
+      words, {"--speed", "--wavelength", "--fmin", "--fmax", "--points", "--modes", "--csv"});
+  if (args.has("--speed") == args.has("--wavelength"))
+    throw UsageError(
+        "frf expects either --speed KMH (wavelength varied) or --wavelength M "
+        "(speed varied)");
+  const VehicleDescription vehicle = loadForCommand(args, "frf");
+  const StateSpaceModel model(vehicle);
+  const double f_min = getPositive(args, "--fmin", 0.1), f_max = getPositive(args, "--fmax", 30.0);
+  const int n = args.getInt("--points", 600, 2, 1000000);
+  if (f_min >= f_max) throw UsageError("--fmin must be below --fmax");
+  const std::vector<SweepPoint> points =
+      args.has("--speed")
+          ? makeWavelengthSweep(getPositive(args, "--speed", 0) / 3.6, f_min, f_max, n)
+          : makeSpeedSweep(getPositive(args, "--wavelength", 0), f_min, f_max, n);
+  const FrequencySweep sweep = calcFrequencySweep(model, vehicle, points);
+
+  out << "railsim frf " << args.positional()[0] << ": response per metre of track amplitude, "
+      << (args.has("--speed") ? "speed " + args.get("--speed") + " km/h, wavelength varied"
+                              : "wavelength " + args.get("--wavelength") + " m, speed varied")
+      << ", " << f_min << "-" << f_max << " Hz\n\n";
+  out << std::left << std::setw(28) << "channel" << std::right << std::setw(14) << "peak |H|"
+      << std::setw(12) << "at f [Hz]"
+      << "\n";
+  for (size_t c = 0; c < sweep.channels.size(); ++c) {
+    size_t best = 0;
+    for (size_t k = 1; k < sweep.points.size(); ++k)
+      if (std::abs(sweep.response[k][c]) > std::abs(sweep.response[best][c])) best = k;
+    out << std::left << std::setw(28) << sweep.channels[c] << std::right << std::setw(14)
+        << std::setprecision(5) << std::abs(sweep.response[best][c]) << std::setw(12) << std::fixed
+        << std::setprecision(3) << sweep.frequency_Hz[best] << std::defaultfloat << "\n";
+  }
+  std::ostringstream csv;
+  csv << std::setprecision(10) << "frequency_Hz,speed_km_h,wavelength_m";
+  for (const std::string& c : sweep.channels) csv << ",amplitude_" << c;
+  for (const std::string& c : sweep.channels) csv << ",phase_deg_" << c;
+  csv << "\n";
+  for (size_t k = 0; k < sweep.points.size(); ++k) {
+    csv << sweep.frequency_Hz[k] << "," << sweep.points[k].speed_m_s * 3.6 << ","
+        << sweep.points[k].wavelength_m;
+    for (const auto& h : sweep.response[k]) csv << "," << std::abs(h);
+    for (const auto& h : sweep.response[k]) csv << "," << std::arg(h) * kDegPerRad;
+    csv << "\n";
+  }
+  writeCsvIfAsked(args, csv.str(), out);
+  return 0;
+}
+
+int runCriticalCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words, {"--band", "--points", "--modes", "--csv"});
+  const VehicleDescription vehicle = loadForCommand(args, "critical");
+  const StateSpaceModel model(vehicle);
+  std::vector<Mode> modes;
+  for (const Mode& m : calcModes(model, vehicle))
+    if (m.oscillatory) modes.push_back(m);
+  const double spacing = calcBogieSpacing(vehicle);
+  const int n = args.getInt("--points", 150, 2, 100000);
+  std::istringstream band_text(args.get("--band", "1,150"));
+  double shortest = 1, longest = 150;
+  char comma = 0;
+  if (args.has("--band") && !(band_text >> shortest >> comma >> longest && comma == ',' &&
+                              shortest > 0 && longest > shortest))
+    throw UsageError("--band expects SHORTEST,LONGEST wavelengths in m, e.g. 1,150");
+
+  out << "railsim critical " << args.positional()[0]
+      << ": speeds v = f lambda that excite each mode [km/h]; bogie spacing 2a = " << spacing
+      << " m (in phase at lambda = 2a / n, counter phase at lambda = 4a / (2n + 1))\n\n";
+  out << std::setw(16) << "wavelength [m]";
+  for (const Mode& m : modes) out << std::setw(16) << m.name.substr(0, 15);
+  out << "\n";
+  std::ostringstream csv;
+  csv << std::setprecision(10) << "wavelength_m";
+  for (const Mode& m : modes)
+    csv << ",\"" << m.name << " (" << m.damped_angular_frequency_rad_s / (2 * M_PI) << " Hz)\"";
+  csv << "\n";
+  std::vector<double> wavelengths = {2 * spacing, 4 * spacing};
+  for (int k = 0; k < n; ++k) wavelengths.push_back(shortest + (longest - shortest) * k / (n - 1));
+  for (size_t i = 0; i < wavelengths.size(); ++i) {
+    const double lambda = wavelengths[i];
+    if (i >= 2) csv << lambda;
+    if (i < 2 || i % std::max(1, n / 10) == 0 || i + 1 == wavelengths.size()) {
+      out << std::setw(16) << std::setprecision(5) << lambda;
+      for (const Mode& m : modes)
+        out << std::setw(16) << std::setprecision(5)
+            << m.damped_angular_frequency_rad_s / (2 * M_PI) * lambda * 3.6;
+      out << (i == 0 ? "   <- 2a" : i == 1 ? "   <- 4a" : "") << "\n";
+    }
+    if (i >= 2) {
+      for (const Mode& m : modes)
+        csv << "," << m.damped_angular_frequency_rad_s / (2 * M_PI) * lambda * 3.6;
+      csv << "\n";
+    }
+  }
+  writeCsvIfAsked(args, csv.str(), out);
+  return 0;
+}
+
+int runAirSpringCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words, {"--fmax", "--points", "--damping-factors", "--modes", "--csv"});
+  const VehicleDescription vehicle = loadForCommand(args, "airspring");
+  const SuspensionElement* air = nullptr;
+  for (const SuspensionElement& e : vehicle.elements)
+    if (e.kind == ElementKind::kNishimuraAirSpring) air = air ? air : &e;
+  if (!air)
+    throw ModelError(args.positional()[0] + ":0: no <rail:nishimura_air_spring> in the model");
+  const double f_max = getPositive(args, "--fmax", 40.0);
+  const int n = args.getInt("--points", 401, 2, 1000000);
+  std::vector<double> factors;
+  std::istringstream list(args.get("--damping-factors", "0.5,1,2"));
+  for (std::string item; std::getline(list, item, ',');) {
+    char* end = nullptr;
+    const double f = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(f > 0))
+      throw UsageError("--damping-factors expects positive numbers");
+    factors.push_back(f);
+  }
+
+  out << "railsim airspring " << args.positional()[0] << ": element \"" << air->name
+      << "\", H = F / dL = k_eq + j W c_eq (eq. 3.4.3-3.4.5)\n\n";
+  out << std::setw(10) << "f [Hz]";
+  for (double c : factors)
+    out << std::setw(18) << "k_eq, c x" + std::to_string(c).substr(0, 4) << std::setw(16)
+        << "c_eq [N s/m]";
+  out << "\n";
+  std::ostringstream csv;
+  csv << std::setprecision(10) << "frequency_Hz";
+  for (double c : factors)
+    csv << ",abs_H_c" << c << ",phase_deg_c" << c << ",k_eq_N_per_m_c" << c << ",c_eq_N_s_per_m_c"
+        << c;
+  csv << "\n";
+  for (int k = 0; k < n; ++k) {
+    const double f = f_max * k / (n - 1), w = 2 * M_PI * f;
+    csv << f;
+    const bool print = k % std::max(1, (n - 1) / 8) == 0;
+    if (print) out << std::setw(10) << std::setprecision(4) << f;
+    for (double factor : factors) {
+      SuspensionElement varied = *air;
+      varied.damping_N_s_per_m *= factor;
+      const std::complex<double> h = calcAirSpringStiffness(varied, w);
+      const double c_eq =
+          w > 0 ? h.imag() / w
+                : varied.upper_stiffness_N_per_m * varied.upper_stiffness_N_per_m *
+                      varied.damping_N_s_per_m /
+                      std::pow(varied.upper_stiffness_N_per_m + varied.lower_stiffness_N_per_m, 2);
+      csv << "," << std::abs(h) << "," << std::arg(h) * kDegPerRad << "," << h.real() << ","
+          << c_eq;
+      if (print) out << std::setw(18) << std::setprecision(6) << h.real() << std::setw(16) << c_eq;
+    }
+    csv << "\n";
+    if (print) out << "\n";
+  }
+  writeCsvIfAsked(args, csv.str(), out);
+  return 0;
+}
+
+}  // namespace railsim
