@@ -9,6 +9,7 @@ add_library(railsim_core STATIC
   statespace/state_space_simulator.cpp
   track/track_profile.cpp
   track/track_spectrum.cpp
+  track/measured_profile.cpp
   analysis/time_history.cpp
   analysis/output_channels.cpp
   analysis/frequency_response.cpp

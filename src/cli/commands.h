@@ -10,7 +10,7 @@ namespace railsim {
 // railsim modes MODEL [--modes N] [--csv FILE]
 int runModesCommand(const std::vector<std::string>& words, std::ostream& out);
 
-// railsim simulate MODEL [--engine E] [--input harmonic|step ...] [--duration S] [--csv FILE]
+// railsim simulate MODEL [--engine E] [--track harmonic|step ...] [--duration S] [--csv FILE]
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out);
 
 // railsim frf MODEL (--speed KMH | --wavelength M) [--fmin F] [--fmax F] [--points N] [--csv FILE]

@@ -15,7 +15,7 @@ constexpr const char* kUsage =
     "      natural frequencies, damping ratios and mode shapes of the state-space model or of\n"
     "      the numerically linearized Simbody model; --modes N overrides the number of carbody\n"
     "      bending modes (1-10); --csv FILE also writes the table as CSV\n"
-    "  railsim simulate MODEL [--engine E] [--input I] [--speed KMH,...] [--duration S] [--csv F]\n"
+    "  railsim simulate MODEL [--engine E] [--track T] [--speed KMH,...] [--duration S] [--csv F]\n"
     "  railsim validate MODEL [--modes N]\n"
     "  railsim frf MODEL (--speed KMH | --wavelength M) [--fmin F] [--fmax F] [--csv FILE]\n"
     "  railsim critical MODEL [--band SHORTEST,LONGEST] [--csv FILE]\n"

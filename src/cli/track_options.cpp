@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "track/measured_profile.h"
 #include "track/track_spectrum.h"
 
 namespace railsim {
@@ -42,7 +43,7 @@ std::vector<double> getSpeeds(const Arguments& args) {
 
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
                           double travel_m) {
-  const std::string input = args.get("--input", "harmonic");
+  const std::string input = args.get("--track", "harmonic");
   if (input == "harmonic")
     return {std::make_shared<HarmonicProfile>(getPositive(args, "--wavelength", 10.86),
                                               getPositive(args, "--amplitude", 1e-3))};
@@ -52,13 +53,20 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
   if (input == "sines")  // 24 sines, 55.6 m to 0.463 m (0.5-60 Hz at 100 km/h)
     return {std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
         100.0 / 3.6 / 0.5, 100.0 / 3.6 / 60.0, 24, getPositive(args, "--amplitude", 2e-3)))};
+  if (input.size() > 4 && input.compare(input.size() - 4, 4, ".csv") == 0) {
+    // A measured profile: the front wheelset starts where the vehicle fits on it.
+    const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
+    auto profile = std::make_shared<TabulatedProfile>(loadMeasuredProfile(input));
+    return {profile, profile->getStart() + *std::max_element(offsets.begin(), offsets.end())};
+  }
   TrackSpectrum spectrum;
   try {
     spectrum = parseTrackSpectrum(input);
   } catch (const std::invalid_argument&) {
     throw UsageError(
-        "--input expects harmonic, step, sines, ore-b176-low or ore-b176-high, got \"" + input +
-        "\"");
+        "--track expects harmonic, step, sines, ore-b176-low, ore-b176-high or a .csv file, got "
+        "\"" +
+        input + "\"");
   }
   const std::vector<double> band = getList(args, "--band", "1,150");
   if (band.size() != 2 || band[0] >= band[1])

@@ -1,4 +1,4 @@
-// The track input named on a command line: --input harmonic|step|sines|ore-b176-low|ore-b176-high
+// The track input named on a command line: --track harmonic|step|sines|ore-b176-low|ore-b176-high
 // with its parameters, and the speeds (km/h, as the thesis states speeds).
 #pragma once
 
@@ -17,7 +17,7 @@ struct TrackInput {
   double front_start_m = 0.0;
 };
 
-// Options read: --input, --wavelength, --amplitude, --height, --ramp, --seed, --band. A random
+// Options read: --track, --wavelength, --amplitude, --height, --ramp, --seed, --band. A random
 // profile is synthesized once, long enough for `travel_m` of running. Throws UsageError.
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
                           double travel_m);
@@ -26,7 +26,7 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
 std::vector<double> getSpeeds(const Arguments& args);
 
 // The option names read above, for Arguments' list of known options.
-inline const char* const kTrackOptions[] = {"--input",  "--speed", "--wavelength", "--amplitude",
+inline const char* const kTrackOptions[] = {"--track",  "--speed", "--wavelength", "--amplitude",
                                             "--height", "--ramp",  "--seed",       "--band"};
 
 // A positive number option, or `fallback` when absent. Throws UsageError.

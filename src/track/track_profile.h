@@ -62,6 +62,7 @@ class TabulatedProfile : public TrackProfile {
   // From nodes already computed: node k at start + k spacing. Throws for fewer than 2 nodes.
   TabulatedProfile(double start_m, double spacing_m, std::vector<ProfilePoint> nodes);
   ProfilePoint calcAt(double s_m) const override;
+  double getStart() const { return start_m_; }
 
  private:
   double start_m_, spacing_m_;

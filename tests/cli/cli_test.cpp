@@ -82,7 +82,7 @@ TEST_F(CliTest, SimulateWritesTheChannels) {
   const std::string csv = (dir_ / "run.csv").string();
   for (const char* engine : {"statespace", "simbody"}) {
     const RunResult r = run("simulate " + test::sourcePath("models/config1.urdf") + " --engine " +
-                            engine + " --input step --height 0.005 --duration 0.5 --csv " + csv);
+                            engine + " --track step --height 0.005 --duration 0.5 --csv " + csv);
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string text = test::readText(csv);
     EXPECT_EQ(text.rfind("time_s,wheelset_11.z,", 0), 0u) << engine;
@@ -95,7 +95,7 @@ TEST_F(CliTest, SimulateWritesTheChannels) {
 TEST_F(CliTest, RandomTrackIsTheSameForEverySpeedAndRun) {
   const std::string model = test::sourcePath("models/config1.urdf");
   const std::string both = (dir_ / "both.csv").string(), one = (dir_ / "one.csv").string();
-  const std::string common = " --input ore-b176-high --seed 5 --duration 1 --csv ";
+  const std::string common = " --track ore-b176-high --seed 5 --duration 1 --csv ";
   ASSERT_EQ(run("simulate " + model + " --speed 80,130" + common + both).status, 0);
   ASSERT_EQ(run("simulate " + model + " --speed 130" + common + one).status, 0);
   const std::string at_130 = test::readText((dir_ / "both_130kmh.csv").string());
@@ -127,10 +127,10 @@ TEST_F(CliTest, UsageErrors) {
   EXPECT_EQ(run("modes a.urdf --bogus 1").status, 2);
   const std::string model = test::sourcePath("models/config1.urdf");
   EXPECT_EQ(run("modes " + model + " --engine ode45").status, 2);
-  EXPECT_EQ(run("simulate " + model + " --input square").status, 2);
+  EXPECT_EQ(run("simulate " + model + " --track square").status, 2);
   EXPECT_EQ(run("simulate " + model + " --speed -5").status, 2);
   EXPECT_EQ(run("simulate " + model + " --speed 80,,130").status, 2);
-  EXPECT_EQ(run("simulate " + model + " --input ore-b176-low --band 150,1").status, 2);
+  EXPECT_EQ(run("simulate " + model + " --track ore-b176-low --band 150,1").status, 2);
   EXPECT_EQ(run("validate").status, 2);
   EXPECT_EQ(run("frf " + model).status, 2);  // needs --speed or --wavelength
   EXPECT_EQ(run("frf " + model + " --speed 100 --fmin 30 --fmax 1").status, 2);
