@@ -19,6 +19,7 @@ add_library(railsim_core STATIC
   analysis/modal_analysis.cpp
   io/atomic_file.cpp
   io/mode_report.cpp
+  io/time_history_csv.cpp
 )
 target_include_directories(railsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(railsim_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
@@ -45,6 +46,7 @@ add_executable(railsim
   cli/command_simulate.cpp
   cli/command_validate.cpp
   cli/command_frequency.cpp
+  cli/command_postprocess.cpp
   cli/track_options.cpp
 )
 target_link_libraries(railsim PRIVATE railsim_core railsim_simbody)

@@ -20,6 +20,11 @@ int runCriticalCommand(const std::vector<std::string>& words, std::ostream& out)
 // railsim airspring MODEL [--fmax F] [--points N] [--damping-factors a,b,...] [--csv FILE]
 int runAirSpringCommand(const std::vector<std::string>& words, std::ostream& out);
 
+// railsim psd RUN.csv [--channels a,b] [--settle S] [--segment N] [--overlap F] [--window W]
+int runPsdCommand(const std::vector<std::string>& words, std::ostream& out);
+// railsim compare PASSIVE.csv CONTROLLED.csv [--channels a,b] [--settle S]
+int runCompareCommand(const std::vector<std::string>& words, std::ostream& out);
+
 // railsim validate MODEL [--modes N]; 0 when every comparison holds, 1 otherwise
 int runValidateCommand(const std::vector<std::string>& words, std::ostream& out);
 

@@ -120,6 +120,29 @@ TEST_F(CliTest, FrequencyCommandsWriteCsv) {
   EXPECT_EQ(test::readText(csv).rfind("frequency_Hz,abs_H_c0.5,", 0), 0u);
 }
 
+TEST_F(CliTest, PsdAndCompareReadARun) {
+  const std::string run_csv = (dir_ / "run.csv").string(), psd = (dir_ / "psd.csv").string();
+  ASSERT_EQ(run("simulate " + test::sourcePath("models/config1.urdf") +
+                " --track harmonic --wavelength 10.86 --duration 4 --csv " + run_csv)
+                .status,
+            0);
+  const RunResult r = run("psd " + run_csv +
+                          " --channels carbody.z --settle 1 --segment 1000 --window rectangular "
+                          "--csv " +
+                          psd);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("carbody.z"), std::string::npos);
+  const std::string text = test::readText(psd);
+  EXPECT_EQ(text.rfind("frequency_Hz,psd_carbody.z\n", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 502);  // header and 501 bins
+  const RunResult same = run("compare " + run_csv + " " + run_csv + " --channels carbody.z");
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_NE(same.out.find(" 0\n"), std::string::npos);  // no variation against itself
+  EXPECT_EQ(run("psd " + run_csv + " --channels nowhere").status, 2);
+  EXPECT_EQ(run("psd " + run_csv + " --segment 100000").status, 2);
+  EXPECT_EQ(run("psd " + psd).status, 2);  // not a time history
+}
+
 TEST_F(CliTest, UsageErrors) {
   EXPECT_EQ(run("").status, 2);
   EXPECT_EQ(run("fly").status, 2);

@@ -1,0 +1,132 @@
+// Post-processing of recorded time histories: railsim psd (RMS and Welch PSD per channel) and
+// railsim compare (RMS of two runs and the variation %, thesis chapter 5).
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/spectrum.h"
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/track_options.h"
+#include "io/atomic_file.h"
+#include "io/time_history_csv.h"
+#include "model/model_error.h"
+
+namespace railsim {
+namespace {
+
+// The channels named by --channels (default: all but time), as column indices.
+std::vector<size_t> selectChannels(const Arguments& args, const TimeHistory& history,
+                                   const std::string& path) {
+  std::vector<size_t> columns;
+  if (!args.has("--channels")) {
+    for (size_t c = 1; c < history.names.size(); ++c) columns.push_back(c);
+    return columns;
+  }
+  std::istringstream list(args.get("--channels"));
+  for (std::string name; std::getline(list, name, ',');) {
+    const int c = history.findChannel(name);
+    if (c <= 0) throw ModelError(path + ":1: no channel \"" + name + "\" in the header");
+    columns.push_back(static_cast<size_t>(c));
+  }
+  return columns;
+}
+
+// Index of the first sample at or after the settling time.
+size_t firstAfter(const TimeHistory& history, double settle_s) {
+  size_t k = 0;
+  while (k < history.getNumSamples() && history.columns[0][k] < settle_s - 1e-12) ++k;
+  if (k + 2 > history.getNumSamples()) throw UsageError("--settle leaves fewer than two samples");
+  return k;
+}
+
+}  // namespace
+
+int runPsdCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words,
+                       {"--channels", "--settle", "--segment", "--overlap", "--window", "--csv"});
+  if (args.positional().size() != 1) throw UsageError("psd expects one time-history CSV");
+  const std::string& path = args.positional()[0];
+  const TimeHistory history = readTimeHistoryCsv(path);
+  const std::vector<size_t> columns = selectChannels(args, history, path);
+  const double settle = args.has("--settle") ? getPositive(args, "--settle", 0.0) : 0.0;
+  const size_t first = firstAfter(history, settle);
+  const double rate = 1.0 / (history.columns[0][first + 1] - history.columns[0][first]);
+  WelchOptions welch;
+  welch.segment_length = static_cast<size_t>(args.getInt("--segment", 1024, 2, 1 << 24));
+  if (args.has("--overlap")) {
+    const std::string text = args.get("--overlap");
+    char* end = nullptr;
+    welch.overlap = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0') welch.overlap = -1.0;  // rejected below
+  }
+  const std::string window = args.get("--window", "hann");
+  if (window != "hann" && window != "rectangular")
+    throw UsageError("--window expects hann or rectangular");
+  welch.window =
+      window == "hann" ? WelchOptions::Window::kHann : WelchOptions::Window::kRectangular;
+  if (welch.segment_length > history.getNumSamples() - first)
+    throw UsageError("--segment is longer than the samples after --settle");
+  if (!(welch.overlap >= 0.0 && welch.overlap < 1.0))
+    throw UsageError("--overlap expects a fraction in [0, 1)");
+
+  out << "railsim psd " << path << ": " << history.getNumSamples() - first << " samples after "
+      << settle << " s at " << rate << " Hz; Welch, " << window << " window, "
+      << welch.segment_length << " samples per segment, overlap " << welch.overlap << "\n\n";
+  out << std::left << std::setw(30) << "channel" << std::right << std::setw(16) << "rms"
+      << std::setw(16) << "PSD peak [Hz]"
+      << "\n";
+  std::vector<Spectrum> spectra;
+  for (size_t c : columns) {
+    const std::vector<double> x(history.columns[c].begin() + first, history.columns[c].end());
+    spectra.push_back(calcWelchPsd(x, rate, welch));
+    const Spectrum& s = spectra.back();
+    size_t peak = 1;
+    for (size_t k = 1; k < s.psd.size(); ++k)
+      if (s.psd[k] > s.psd[peak]) peak = k;
+    out << std::left << std::setw(30) << history.names[c] << std::right << std::setw(16)
+        << std::setprecision(6) << calcRms(x) << std::setw(16) << s.frequency_Hz[peak] << "\n";
+  }
+  if (args.has("--csv")) {
+    std::ostringstream csv;
+    csv << std::setprecision(10) << "frequency_Hz";
+    for (size_t c : columns) csv << ",psd_" << history.names[c];
+    csv << "\n";
+    for (size_t k = 0; k < spectra[0].psd.size(); ++k) {
+      csv << spectra[0].frequency_Hz[k];
+      for (const Spectrum& s : spectra) csv << "," << s.psd[k];
+      csv << "\n";
+    }
+    writeFileAtomically(args.get("--csv"), csv.str());
+    out << "\nwrote " << args.get("--csv") << "\n";
+  }
+  return 0;
+}
+
+int runCompareCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words, {"--channels", "--settle"});
+  if (args.positional().size() != 2)
+    throw UsageError("compare expects PASSIVE.csv and CONTROLLED.csv");
+  const TimeHistory passive = readTimeHistoryCsv(args.positional()[0]);
+  const TimeHistory controlled = readTimeHistoryCsv(args.positional()[1]);
+  if (passive.names != controlled.names)
+    throw ModelError(args.positional()[1] + ":1: its channels differ from " + args.positional()[0]);
+  const double settle = args.has("--settle") ? getPositive(args, "--settle", 0.0) : 0.0;
+  const size_t first_p = firstAfter(passive, settle), first_c = firstAfter(controlled, settle);
+  out << "railsim compare: RMS after " << settle << " s, variation = (rms_P - rms_C) / rms_P\n\n";
+  out << std::left << std::setw(30) << "channel" << std::right << std::setw(16) << "rms passive"
+      << std::setw(16) << "rms controlled" << std::setw(14) << "variation %"
+      << "\n";
+  for (size_t c : selectChannels(args, passive, args.positional()[0])) {
+    const double p = calcRms(passive.columns[c], first_p),
+                 q = calcRms(controlled.columns[c], first_c);
+    out << std::left << std::setw(30) << passive.names[c] << std::right << std::setprecision(6)
+        << std::setw(16) << p << std::setw(16) << q << std::setw(14) << std::setprecision(4)
+        << (p > 0 ? calcVariationPercent(p, q) : 0.0) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace railsim
