@@ -85,4 +85,10 @@ std::complex<double> calcAirSpringStiffness(const SuspensionElement& air, double
              (air.lower_stiffness_N_per_m + air.upper_stiffness_N_per_m + damper);
 }
 
+double calcAirSpringEquivalentDamping(const SuspensionElement& air, double omega_rad_s) {
+  if (omega_rad_s > 0.0) return calcAirSpringStiffness(air, omega_rad_s).imag() / omega_rad_s;
+  const double k_u = air.upper_stiffness_N_per_m, k_l = air.lower_stiffness_N_per_m;
+  return k_u * k_u * air.damping_N_s_per_m / ((k_u + k_l) * (k_u + k_l));
+}
+
 }  // namespace railsim

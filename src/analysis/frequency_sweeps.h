@@ -44,5 +44,7 @@ double calcBogieSpacing(const VehicleDescription& vehicle);
 // The Nishimura air spring's dynamic stiffness H(W) = F / dL magnitude (eq. 3.4.3-3.4.4):
 // H = k + k_U (k_L + j W c) / (k_L + k_U + j W c); k_eq = Re H, c_eq = Im H / W.
 std::complex<double> calcAirSpringStiffness(const SuspensionElement& air, double omega_rad_s);
+// c_eq = Im H / W, with its limit k_U^2 c / (k_U + k_L)^2 at W = 0.
+double calcAirSpringEquivalentDamping(const SuspensionElement& air, double omega_rad_s);
 
 }  // namespace railsim

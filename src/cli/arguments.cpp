@@ -1,6 +1,8 @@
 #include "cli/arguments.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 namespace railsim {
 
@@ -32,6 +34,48 @@ int Arguments::getInt(const std::string& option, int fallback, int min, int max)
     throw UsageError("option " + option + " expects an integer from " + std::to_string(min) +
                      " to " + std::to_string(max) + ", got \"" + text + "\"");
   return static_cast<int>(value);
+}
+
+namespace {
+
+bool parseNumber(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0' && std::isfinite(value);
+}
+
+}  // namespace
+
+double Arguments::getNumber(const std::string& option, double fallback) const {
+  if (!has(option)) return fallback;
+  double value = 0.0;
+  if (!parseNumber(get(option), value))
+    throw UsageError("option " + option + " expects a number, got \"" + get(option) + "\"");
+  return value;
+}
+
+double Arguments::getPositive(const std::string& option, double fallback) const {
+  const double value = getNumber(option, fallback);
+  if (!(value > 0.0))
+    throw UsageError("option " + option + " expects a positive number, got \"" + get(option) +
+                     "\"");
+  return value;
+}
+
+std::vector<double> Arguments::getPositiveList(const std::string& option,
+                                               const std::string& fallback) const {
+  const std::string text = get(option, fallback);
+  std::vector<double> values;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    double value = 0.0;
+    if (!parseNumber(item, value) || !(value > 0.0))
+      throw UsageError("option " + option +
+                       " expects positive numbers separated by commas, got \"" + text + "\"");
+    values.push_back(value);
+  }
+  if (values.empty()) throw UsageError("option " + option + " expects a value");
+  return values;
 }
 
 }  // namespace railsim

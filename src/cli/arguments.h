@@ -25,6 +25,11 @@ class Arguments {
   std::string get(const std::string& option, const std::string& fallback = "") const;
   // An integer in [min, max]; throws UsageError otherwise.
   int getInt(const std::string& option, int fallback, int min, int max) const;
+  // A finite number, a positive one, a comma-separated list of positive ones (`fallback` is
+  // parsed the same way); `fallback` when the option is absent. Throw UsageError otherwise.
+  double getNumber(const std::string& option, double fallback) const;
+  double getPositive(const std::string& option, double fallback) const;
+  std::vector<double> getPositiveList(const std::string& option, const std::string& fallback) const;
 
  private:
   std::vector<std::string> positional_;

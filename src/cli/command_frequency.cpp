@@ -1,4 +1,5 @@
 // The frequency-domain commands: railsim frf, railsim critical, railsim airspring.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -44,13 +45,13 @@ int runFrfCommand(const std::vector<std::string>& words, std::ostream& out) {
         "(speed varied)");
   const VehicleDescription vehicle = loadForCommand(args, "frf");
   const StateSpaceModel model(vehicle);
-  const double f_min = getPositive(args, "--fmin", 0.1), f_max = getPositive(args, "--fmax", 30.0);
+  const double f_min = args.getPositive("--fmin", 0.1), f_max = args.getPositive("--fmax", 30.0);
   const int n = args.getInt("--points", 600, 2, 1000000);
   if (f_min >= f_max) throw UsageError("--fmin must be below --fmax");
   const std::vector<SweepPoint> points =
       args.has("--speed")
-          ? makeWavelengthSweep(getPositive(args, "--speed", 0) / 3.6, f_min, f_max, n)
-          : makeSpeedSweep(getPositive(args, "--wavelength", 0), f_min, f_max, n);
+          ? makeWavelengthSweep(args.getPositive("--speed", 0) / 3.6, f_min, f_max, n)
+          : makeSpeedSweep(args.getPositive("--wavelength", 0), f_min, f_max, n);
   const FrequencySweep sweep = calcFrequencySweep(model, vehicle, points);
 
   out << "railsim frf " << args.positional()[0] << ": response per metre of track amplitude, "
@@ -93,12 +94,10 @@ int runCriticalCommand(const std::vector<std::string>& words, std::ostream& out)
     if (m.oscillatory) modes.push_back(m);
   const double spacing = calcBogieSpacing(vehicle);
   const int n = args.getInt("--points", 150, 2, 100000);
-  std::istringstream band_text(args.get("--band", "1,150"));
-  double shortest = 1, longest = 150;
-  char comma = 0;
-  if (args.has("--band") && !(band_text >> shortest >> comma >> longest && comma == ',' &&
-                              shortest > 0 && longest > shortest))
+  const std::vector<double> band = args.getPositiveList("--band", "1,150");
+  if (band.size() != 2 || band[0] >= band[1])
     throw UsageError("--band expects SHORTEST,LONGEST wavelengths in m, e.g. 1,150");
+  const double shortest = band[0], longest = band[1];
 
   out << "railsim critical " << args.positional()[0]
       << ": speeds v = f lambda that excite each mode [km/h]; bogie spacing 2a = " << spacing
@@ -136,22 +135,13 @@ int runCriticalCommand(const std::vector<std::string>& words, std::ostream& out)
 int runAirSpringCommand(const std::vector<std::string>& words, std::ostream& out) {
   const Arguments args(words, {"--fmax", "--points", "--damping-factors", "--modes", "--csv"});
   const VehicleDescription vehicle = loadForCommand(args, "airspring");
-  const SuspensionElement* air = nullptr;
-  for (const SuspensionElement& e : vehicle.elements)
-    if (e.kind == ElementKind::kNishimuraAirSpring) air = air ? air : &e;
-  if (!air)
+  const auto air = std::find_if(vehicle.elements.begin(), vehicle.elements.end(),
+                                [](auto& e) { return e.kind == ElementKind::kNishimuraAirSpring; });
+  if (air == vehicle.elements.end())
     throw ModelError(args.positional()[0] + ":0: no <rail:nishimura_air_spring> in the model");
-  const double f_max = getPositive(args, "--fmax", 40.0);
+  const double f_max = args.getPositive("--fmax", 40.0);
   const int n = args.getInt("--points", 401, 2, 1000000);
-  std::vector<double> factors;
-  std::istringstream list(args.get("--damping-factors", "0.5,1,2"));
-  for (std::string item; std::getline(list, item, ',');) {
-    char* end = nullptr;
-    const double f = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(f > 0))
-      throw UsageError("--damping-factors expects positive numbers");
-    factors.push_back(f);
-  }
+  const std::vector<double> factors = args.getPositiveList("--damping-factors", "0.5,1,2");
 
   out << "railsim airspring " << args.positional()[0] << ": element \"" << air->name
       << "\", H = F / dL = k_eq + j W c_eq (eq. 3.4.3-3.4.5)\n\n";
@@ -175,11 +165,7 @@ int runAirSpringCommand(const std::vector<std::string>& words, std::ostream& out
       SuspensionElement varied = *air;
       varied.damping_N_s_per_m *= factor;
       const std::complex<double> h = calcAirSpringStiffness(varied, w);
-      const double c_eq =
-          w > 0 ? h.imag() / w
-                : varied.upper_stiffness_N_per_m * varied.upper_stiffness_N_per_m *
-                      varied.damping_N_s_per_m /
-                      std::pow(varied.upper_stiffness_N_per_m + varied.lower_stiffness_N_per_m, 2);
+      const double c_eq = calcAirSpringEquivalentDamping(varied, w);
       csv << "," << std::abs(h) << "," << std::arg(h) * kDegPerRad << "," << h.real() << ","
           << c_eq;
       if (print) out << std::setw(18) << std::setprecision(6) << h.real() << std::setw(16) << c_eq;

@@ -51,17 +51,12 @@ int runPsdCommand(const std::vector<std::string>& words, std::ostream& out) {
   const std::string& path = args.positional()[0];
   const TimeHistory history = readTimeHistoryCsv(path);
   const std::vector<size_t> columns = selectChannels(args, history, path);
-  const double settle = args.has("--settle") ? getPositive(args, "--settle", 0.0) : 0.0;
+  const double settle = args.getNumber("--settle", 0.0);
   const size_t first = firstAfter(history, settle);
   const double rate = 1.0 / (history.columns[0][first + 1] - history.columns[0][first]);
   WelchOptions welch;
   welch.segment_length = static_cast<size_t>(args.getInt("--segment", 1024, 2, 1 << 24));
-  if (args.has("--overlap")) {
-    const std::string text = args.get("--overlap");
-    char* end = nullptr;
-    welch.overlap = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0') welch.overlap = -1.0;  // rejected below
-  }
+  welch.overlap = args.getNumber("--overlap", 0.5);
   const std::string window = args.get("--window", "hann");
   if (window != "hann" && window != "rectangular")
     throw UsageError("--window expects hann or rectangular");
@@ -113,7 +108,7 @@ int runCompareCommand(const std::vector<std::string>& words, std::ostream& out) 
   const TimeHistory controlled = readTimeHistoryCsv(args.positional()[1]);
   if (passive.names != controlled.names)
     throw ModelError(args.positional()[1] + ":1: its channels differ from " + args.positional()[0]);
-  const double settle = args.has("--settle") ? getPositive(args, "--settle", 0.0) : 0.0;
+  const double settle = args.getNumber("--settle", 0.0);
   const size_t first_p = firstAfter(passive, settle), first_c = firstAfter(controlled, settle);
   out << "railsim compare: RMS after " << settle << " s, variation = (rms_P - rms_C) / rms_P\n\n";
   out << std::left << std::setw(30) << "channel" << std::right << std::setw(16) << "rms passive"

@@ -67,9 +67,9 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   if (engine != "statespace" && engine != "simbody")
     throw UsageError("--engine expects statespace or simbody, got \"" + engine + "\"");
   SimulationOptions options;
-  options.duration_s = getPositive(args, "--duration", 5.0);
-  options.output_interval_s = getPositive(args, "--dt", 1e-3);
-  options.accuracy = getPositive(args, "--accuracy", options.accuracy);
+  options.duration_s = args.getPositive("--duration", 5.0);
+  options.output_interval_s = args.getPositive("--dt", 1e-3);
+  options.accuracy = args.getPositive("--accuracy", options.accuracy);
   const std::vector<double> speeds = getSpeeds(args);
   LoadOptions load;
   load.bending_modes = args.getInt("--modes", 0, 1, 10);

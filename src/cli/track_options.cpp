@@ -2,41 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <sstream>
 
 #include "track/measured_profile.h"
 #include "track/track_spectrum.h"
 
 namespace railsim {
-namespace {
-
-double parsePositive(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value) || !(value > 0.0))
-    throw UsageError("option " + option + " expects positive numbers, got \"" + text + "\"");
-  return value;
-}
-
-std::vector<double> getList(const Arguments& args, const std::string& option,
-                            const std::string& fallback) {
-  std::vector<double> values;
-  std::istringstream in(args.get(option, fallback));
-  for (std::string item; std::getline(in, item, ',');)
-    values.push_back(parsePositive(option, item));
-  if (values.empty()) throw UsageError("option " + option + " expects a value");
-  return values;
-}
-
-}  // namespace
-
-double getPositive(const Arguments& args, const std::string& option, double fallback) {
-  return args.has(option) ? parsePositive(option, args.get(option)) : fallback;
-}
-
 std::vector<double> getSpeeds(const Arguments& args) {
-  std::vector<double> speeds = getList(args, "--speed", "100");
+  std::vector<double> speeds = args.getPositiveList("--speed", "100");
   for (double& v : speeds) v /= 3.6;
   return speeds;
 }
@@ -45,14 +17,14 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
                           double travel_m) {
   const std::string input = args.get("--track", "harmonic");
   if (input == "harmonic")
-    return {std::make_shared<HarmonicProfile>(getPositive(args, "--wavelength", 10.86),
-                                              getPositive(args, "--amplitude", 1e-3))};
+    return {std::make_shared<HarmonicProfile>(args.getPositive("--wavelength", 10.86),
+                                              args.getPositive("--amplitude", 1e-3))};
   if (input == "step")  // the ramp starts 3 m ahead of the front wheelset
-    return {std::make_shared<StepProfile>(getPositive(args, "--height", 0.01),
-                                          getPositive(args, "--ramp", 1.0), 3.0)};
+    return {std::make_shared<StepProfile>(args.getPositive("--height", 0.01),
+                                          args.getPositive("--ramp", 1.0), 3.0)};
   if (input == "sines")  // 24 sines, 55.6 m to 0.463 m (0.5-60 Hz at 100 km/h)
     return {std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
-        100.0 / 3.6 / 0.5, 100.0 / 3.6 / 60.0, 24, getPositive(args, "--amplitude", 2e-3)))};
+        100.0 / 3.6 / 0.5, 100.0 / 3.6 / 60.0, 24, args.getPositive("--amplitude", 2e-3)))};
   if (input.size() > 4 && input.compare(input.size() - 4, 4, ".csv") == 0) {
     // A measured profile: the front wheelset starts where the vehicle fits on it.
     const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
@@ -68,7 +40,7 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
         "\"" +
         input + "\"");
   }
-  const std::vector<double> band = getList(args, "--band", "1,150");
+  const std::vector<double> band = args.getPositiveList("--band", "1,150");
   if (band.size() != 2 || band[0] >= band[1])
     throw UsageError("--band expects SHORTEST,LONGEST wavelengths in m, e.g. 1,150");
   // Every wheelset starts on the profile; it covers the whole run and the longest wavelength.
@@ -82,7 +54,7 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
   // every speed and every run with the same seed.
   const double needed = std::max(vehicle_length + travel_m + 10.0, 2.0 * band[1]);
   synthesis.length_m = 10000.0 * std::ceil(needed / 10000.0);
-  synthesis.seed = static_cast<unsigned>(getPositive(args, "--seed", 1.0));
+  synthesis.seed = static_cast<unsigned>(args.getPositive("--seed", 1.0));
   return {std::make_shared<TabulatedProfile>(synthesizeTrackProfile(spectrum, synthesis)),
           vehicle_length + 5.0};
 }

@@ -29,7 +29,4 @@ std::vector<double> getSpeeds(const Arguments& args);
 inline const char* const kTrackOptions[] = {"--track",  "--speed", "--wavelength", "--amplitude",
                                             "--height", "--ramp",  "--seed",       "--band"};
 
-// A positive number option, or `fallback` when absent. Throws UsageError.
-double getPositive(const Arguments& args, const std::string& option, double fallback);
-
 }  // namespace railsim

@@ -72,6 +72,7 @@ TEST(AirSpringStiffness, QuasiStaticAndLockedLimits) {
   EXPECT_NEAR(slow.real(), k + k_u * k_l / (k_u + k_l), 1e-3);
   EXPECT_NEAR(slow.imag() / 1e-6, k_u * k_u * c / std::pow(k_u + k_l, 2), 1e-3);  // c_eq at 0
   EXPECT_NEAR(calcAirSpringStiffness(air, 1e7).real(), k + k_u, 1.0);
+  EXPECT_NEAR(calcAirSpringEquivalentDamping(air, 0.0), slow.imag() / 1e-6, 1e-3);
 }
 
 }  // namespace
