@@ -110,23 +110,23 @@ int runCriticalCommand(const std::vector<std::string>& words, std::ostream& out)
   for (const Mode& m : modes)
     csv << ",\"" << m.name << " (" << m.damped_angular_frequency_rad_s / (2 * M_PI) << " Hz)\"";
   csv << "\n";
-  std::vector<double> wavelengths = {2 * spacing, 4 * spacing};
-  for (int k = 0; k < n; ++k) wavelengths.push_back(shortest + (longest - shortest) * k / (n - 1));
-  for (size_t i = 0; i < wavelengths.size(); ++i) {
-    const double lambda = wavelengths[i];
-    if (i >= 2) csv << lambda;
-    if (i < 2 || i % std::max(1, n / 10) == 0 || i + 1 == wavelengths.size()) {
-      out << std::setw(16) << std::setprecision(5) << lambda;
-      for (const Mode& m : modes)
-        out << std::setw(16) << std::setprecision(5)
-            << m.damped_angular_frequency_rad_s / (2 * M_PI) * lambda * 3.6;
-      out << (i == 0 ? "   <- 2a" : i == 1 ? "   <- 4a" : "") << "\n";
-    }
-    if (i >= 2) {
-      for (const Mode& m : modes)
-        csv << "," << m.damped_angular_frequency_rad_s / (2 * M_PI) * lambda * 3.6;
-      csv << "\n";
-    }
+  // Speed in km/h at which mode m is excited by wavelength lambda.
+  const auto speed = [](const Mode& m, double lambda) {
+    return m.damped_angular_frequency_rad_s / (2 * M_PI) * lambda * 3.6;
+  };
+  const auto print = [&](double lambda, const char* mark) {
+    out << std::setw(16) << std::setprecision(5) << lambda;
+    for (const Mode& m : modes) out << std::setw(16) << std::setprecision(5) << speed(m, lambda);
+    out << mark << "\n";
+  };
+  print(spacing, "   <- 2a");
+  print(2 * spacing, "   <- 4a");
+  for (int k = 0; k < n; ++k) {
+    const double lambda = shortest + (longest - shortest) * k / (n - 1);
+    if (k % std::max(1, n / 10) == 0 || k == n - 1) print(lambda, "");
+    csv << lambda;
+    for (const Mode& m : modes) csv << "," << speed(m, lambda);
+    csv << "\n";
   }
   writeCsvIfAsked(args, csv.str(), out);
   return 0;
