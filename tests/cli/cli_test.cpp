@@ -113,6 +113,12 @@ TEST_F(CliTest, FrequencyCommandsWriteCsv) {
   std::string text = test::readText(csv);
   EXPECT_EQ(text.rfind("frequency_Hz,speed_km_h,wavelength_m,amplitude_bogie_1.z", 0), 0u);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 51);
+  const RunResult critical = run("critical " + test::sourcePath("models/config1.urdf"));
+  ASSERT_EQ(critical.status, 0) << critical.err;
+  // 2a = 19 m; carbody bounce at 0.8065 Hz is excited at 0.8065 * 19 * 3.6 = 55.16 km/h there.
+  EXPECT_NE(critical.out.find("              19          55.162"), std::string::npos)
+      << critical.out;
+  EXPECT_NE(critical.out.find("<- 2a"), std::string::npos);
   ASSERT_EQ(run("critical " + test::sourcePath("models/config2.urdf") + " --csv " + csv).status, 0);
   EXPECT_EQ(test::readText(csv).rfind("wavelength_m,\"carbody bounce", 0), 0u);
   ASSERT_EQ(run("airspring " + test::sourcePath("models/config2.urdf") + " --csv " + csv).status,
