@@ -63,12 +63,7 @@ std::vector<SweepPoint> makeWavelengthSweep(double speed_m_s, double f_min_Hz, d
 }
 
 double calcBogieSpacing(const VehicleDescription& vehicle) {
-  std::set<int> bogies;
-  for (const SuspensionElement& e : vehicle.elements) {
-    if (vehicle.bodies[e.lower.body].role == BodyRole::kWheelset &&
-        vehicle.bodies[e.upper.body].role == BodyRole::kFree)
-      bogies.insert(e.upper.body);
-  }
+  const std::set<int> bogies = vehicle.findBogies();
   if (bogies.size() < 2) return 0.0;
   double lo = INFINITY, hi = -INFINITY;
   for (int b : bogies) {

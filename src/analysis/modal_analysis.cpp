@@ -7,20 +7,6 @@
 namespace railsim {
 namespace {
 
-// Bogies are the free bodies that a suspension element joins to a wheelset.
-std::set<int> findBogies(const VehicleDescription& vehicle) {
-  std::set<int> bogies;
-  for (const SuspensionElement& e : vehicle.elements) {
-    const Body& upper = vehicle.bodies[e.upper.body];
-    const Body& lower = vehicle.bodies[e.lower.body];
-    if (lower.role == BodyRole::kWheelset && upper.role == BodyRole::kFree)
-      bogies.insert(e.upper.body);
-    if (upper.role == BodyRole::kWheelset && lower.role == BodyRole::kFree)
-      bogies.insert(e.lower.body);
-  }
-  return bogies;
-}
-
 double wrapDegrees(double degrees) {
   while (degrees > 180.0) degrees -= 360.0;
   while (degrees <= -180.0) degrees += 360.0;
@@ -64,7 +50,7 @@ std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescripti
   const int n_y = model.getNumAirSpringStates();
   const std::vector<Coordinate>& free = model.getFreeCoordinates();
   const Eigen::VectorXd inertia = model.getMassMatrix().diagonal().tail(n_f);
-  const std::set<int> bogies = findBogies(vehicle);
+  const std::set<int> bogies = vehicle.findBogies();
 
   Eigen::EigenSolver<Eigen::MatrixXd> solver(a);
   const Eigen::VectorXcd values = solver.eigenvalues();

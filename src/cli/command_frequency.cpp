@@ -94,10 +94,7 @@ int runCriticalCommand(const std::vector<std::string>& words, std::ostream& out)
     if (m.oscillatory) modes.push_back(m);
   const double spacing = calcBogieSpacing(vehicle);
   const int n = args.getInt("--points", 150, 2, 100000);
-  const std::vector<double> band = args.getPositiveList("--band", "1,150");
-  if (band.size() != 2 || band[0] >= band[1])
-    throw UsageError("--band expects SHORTEST,LONGEST wavelengths in m, e.g. 1,150");
-  const double shortest = band[0], longest = band[1];
+  const auto [shortest, longest] = getBand(args);
 
   out << "railsim critical " << args.positional()[0]
       << ": speeds v = f lambda that excite each mode [km/h]; bogie spacing 2a = " << spacing

@@ -19,17 +19,6 @@
 namespace railsim {
 namespace {
 
-TimeHistory runSimulation(const std::string& engine, const VehicleDescription& vehicle,
-                          const StateSpaceModel& model, const WheelsetExcitation& excitation,
-                          const SimulationOptions& options) {
-  if (engine == "simbody") {
-    const SimbodyVehicle simbody(vehicle, excitation);
-    return simulateSimbody(simbody, vehicle, model, options);
-  }
-  return StateSpaceSimulator(model, vehicle, options.output_interval_s)
-      .simulate(excitation, options);
-}
-
 // FILE for one speed; FILE with "_<speed>kmh" before its extension for several.
 std::string csvPathForSpeed(const std::string& path, double speed_m_s, bool several) {
   if (!several) return path;
@@ -80,12 +69,18 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   const double fastest = *std::max_element(speeds.begin(), speeds.end());
   const TrackInput track = makeTrackInput(args, vehicle, fastest * options.duration_s);
 
-  // Run every speed before writing anything, so that a failure leaves no partial output.
+  // Run every speed before writing anything, so that a failure leaves no partial output. The
+  // state-space discretisation does not depend on the track; the Simbody system holds it.
+  const StateSpaceSimulator state_space(model, vehicle, options.output_interval_s);
+  const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   std::vector<TimeHistory> histories;
   for (double speed : speeds) {
-    const ProfileExcitation excitation(track.profile, speed, calcWheelsetOffsets(vehicle),
-                                       track.front_start_m);
-    histories.push_back(runSimulation(engine, vehicle, model, excitation, options));
+    const ProfileExcitation excitation(track.profile, speed, offsets, track.front_start_m);
+    if (engine == "simbody")
+      histories.push_back(
+          simulateSimbody(SimbodyVehicle(vehicle, excitation), vehicle, model, options));
+    else
+      histories.push_back(state_space.simulate(excitation, options));
   }
   for (size_t i = 0; i < speeds.size(); ++i) {
     out << "railsim simulate " << path << ": " << engine << " engine, "

@@ -13,6 +13,13 @@ std::vector<double> getSpeeds(const Arguments& args) {
   return speeds;
 }
 
+std::pair<double, double> getBand(const Arguments& args) {
+  const std::vector<double> band = args.getPositiveList("--band", "1,150");
+  if (band.size() != 2 || band[0] >= band[1])
+    throw UsageError("--band expects SHORTEST,LONGEST wavelengths in m, e.g. 1,150");
+  return {band[0], band[1]};
+}
+
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
                           double travel_m) {
   const std::string input = args.get("--track", "harmonic");
@@ -40,19 +47,17 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
         "\"" +
         input + "\"");
   }
-  const std::vector<double> band = args.getPositiveList("--band", "1,150");
-  if (band.size() != 2 || band[0] >= band[1])
-    throw UsageError("--band expects SHORTEST,LONGEST wavelengths in m, e.g. 1,150");
+  const auto [shortest, longest] = getBand(args);
   // Every wheelset starts on the profile; it covers the whole run and the longest wavelength.
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   const double vehicle_length = *std::max_element(offsets.begin(), offsets.end());
   ProfileSynthesis synthesis;
-  synthesis.shortest_wavelength_m = band[0];
-  synthesis.longest_wavelength_m = band[1];
-  synthesis.spacing_m = std::min(0.05, band[0] / 20.0);
+  synthesis.shortest_wavelength_m = shortest;
+  synthesis.longest_wavelength_m = longest;
+  synthesis.spacing_m = std::min(0.05, shortest / 20.0);
   // A fixed period (10 km, or whole multiples of it for longer runs) keeps the profile the same for
   // every speed and every run with the same seed.
-  const double needed = std::max(vehicle_length + travel_m + 10.0, 2.0 * band[1]);
+  const double needed = std::max(vehicle_length + travel_m + 10.0, 2.0 * longest);
   synthesis.length_m = 10000.0 * std::ceil(needed / 10000.0);
   synthesis.seed = static_cast<unsigned>(args.getPositive("--seed", 1.0));
   return {std::make_shared<TabulatedProfile>(synthesizeTrackProfile(spectrum, synthesis)),

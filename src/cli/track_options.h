@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "cli/arguments.h"
@@ -21,6 +22,9 @@ struct TrackInput {
 // profile is synthesized once, long enough for `travel_m` of running. Throws UsageError.
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
                           double travel_m);
+
+// --band SHORTEST,LONGEST wavelengths in m (default 1,150). Throws UsageError.
+std::pair<double, double> getBand(const Arguments& args);
 
 // --speed as a comma-separated list of km/h (default 100), returned in m/s.
 std::vector<double> getSpeeds(const Arguments& args);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,8 @@ struct VehicleDescription {
 
   // Index of the body called `name`, or -1.
   int findBody(const std::string& name) const;
+  // The bogies: free bodies that a suspension element joins to a wheelset.
+  std::set<int> findBogies() const;
 };
 
 }  // namespace railsim
