@@ -25,6 +25,9 @@ int runPsdCommand(const std::vector<std::string>& words, std::ostream& out);
 // railsim compare PASSIVE.csv CONTROLLED.csv [--channels a,b] [--settle S]
 int runCompareCommand(const std::vector<std::string>& words, std::ostream& out);
 
+// railsim spectra [--band S,L] [--seed N] [--csv FILE]
+int runSpectraCommand(const std::vector<std::string>& words, std::ostream& out);
+
 // railsim validate MODEL [--modes N]; 0 when every comparison holds, 1 otherwise
 int runValidateCommand(const std::vector<std::string>& words, std::ostream& out);
 

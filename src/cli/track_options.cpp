@@ -20,6 +20,20 @@ std::pair<double, double> getBand(const Arguments& args) {
   return {band[0], band[1]};
 }
 
+ProfileSynthesis getProfileSynthesis(const Arguments& args, double needed_length_m) {
+  const auto [shortest, longest] = getBand(args);
+  ProfileSynthesis synthesis;
+  synthesis.shortest_wavelength_m = shortest;
+  synthesis.longest_wavelength_m = longest;
+  synthesis.spacing_m = std::min(0.05, shortest / 20.0);
+  // A fixed period (10 km, or whole multiples of it for longer runs) keeps the profile the same for
+  // every speed and every run with the same seed.
+  const double needed = std::max(needed_length_m, 2.0 * longest);
+  synthesis.length_m = 10000.0 * std::ceil(needed / 10000.0);
+  synthesis.seed = static_cast<unsigned>(args.getPositive("--seed", 1.0));
+  return synthesis;
+}
+
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
                           double travel_m) {
   const std::string input = args.get("--track", "harmonic");
@@ -38,29 +52,18 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
     auto profile = std::make_shared<TabulatedProfile>(loadMeasuredProfile(input));
     return {profile, profile->getStart() + *std::max_element(offsets.begin(), offsets.end())};
   }
-  TrackSpectrum spectrum;
+  const TrackSpectrum* spectrum = nullptr;
   try {
-    spectrum = parseTrackSpectrum(input);
+    spectrum = &findTrackSpectrum(input);
   } catch (const std::invalid_argument&) {
-    throw UsageError(
-        "--track expects harmonic, step, sines, ore-b176-low, ore-b176-high or a .csv file, got "
-        "\"" +
-        input + "\"");
+    throw UsageError("--track expects harmonic, step, sines, " + listTrackSpectra() +
+                     " or a .csv file, got \"" + input + "\"");
   }
-  const auto [shortest, longest] = getBand(args);
-  // Every wheelset starts on the profile; it covers the whole run and the longest wavelength.
+  // Every wheelset starts on the profile; it covers the whole run.
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   const double vehicle_length = *std::max_element(offsets.begin(), offsets.end());
-  ProfileSynthesis synthesis;
-  synthesis.shortest_wavelength_m = shortest;
-  synthesis.longest_wavelength_m = longest;
-  synthesis.spacing_m = std::min(0.05, shortest / 20.0);
-  // A fixed period (10 km, or whole multiples of it for longer runs) keeps the profile the same for
-  // every speed and every run with the same seed.
-  const double needed = std::max(vehicle_length + travel_m + 10.0, 2.0 * longest);
-  synthesis.length_m = 10000.0 * std::ceil(needed / 10000.0);
-  synthesis.seed = static_cast<unsigned>(args.getPositive("--seed", 1.0));
-  return {std::make_shared<TabulatedProfile>(synthesizeTrackProfile(spectrum, synthesis)),
+  const ProfileSynthesis synthesis = getProfileSynthesis(args, vehicle_length + travel_m + 10.0);
+  return {std::make_shared<TabulatedProfile>(synthesizeTrackProfile(*spectrum, synthesis)),
           vehicle_length + 5.0};
 }
 

@@ -1,4 +1,4 @@
-// The track input named on a command line: --track harmonic|step|sines|ore-b176-low|ore-b176-high
+// The track input named on a command line: --track harmonic|step|sines|<spectrum name>|FILE.csv
 // with its parameters, and the speeds (km/h, as the thesis states speeds).
 #pragma once
 
@@ -9,6 +9,7 @@
 #include "cli/arguments.h"
 #include "model/vehicle_description.h"
 #include "track/track_profile.h"
+#include "track/track_spectrum.h"
 
 namespace railsim {
 
@@ -25,6 +26,10 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
 
 // --band SHORTEST,LONGEST wavelengths in m (default 1,150). Throws UsageError.
 std::pair<double, double> getBand(const Arguments& args);
+
+// The synthesis of a random profile from --band and --seed (default 1), periodic over a whole
+// number of 10 km and at least `needed_length_m` and twice the longest wavelength long.
+ProfileSynthesis getProfileSynthesis(const Arguments& args, double needed_length_m);
 
 // --speed as a comma-separated list of km/h (default 100), returned in m/s.
 std::vector<double> getSpeeds(const Arguments& args);

@@ -9,21 +9,52 @@
 
 namespace railsim {
 
-TrackSpectrum parseTrackSpectrum(const std::string& name) {
-  if (name == "ore-b176-low") return TrackSpectrum::kOreB176Low;
-  if (name == "ore-b176-high") return TrackSpectrum::kOreB176High;
-  throw std::invalid_argument("unknown track spectrum \"" + name +
-                              "\" (expected ore-b176-low or ore-b176-high)");
+const std::vector<TrackSpectrum>& getTrackSpectra() {
+  static const std::vector<TrackSpectrum> spectra = [] {
+    std::vector<TrackSpectrum> list = {{"ore-b176-low", 4.032e-7, 0.8246, 0.0206},
+                                       {"ore-b176-high", 1.080e-6, 0.8246, 0.0206}};
+    // FRA: Av in cm^2 rad/m for classes 1..6, scaled by k = 0.25 and 1e-4 m^2/cm^2.
+    const double fra_av_cm2[] = {1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339};
+    for (int c = 1; c <= 6; ++c)
+      list.push_back(
+          {"fra-class-" + std::to_string(c), 0.25 * fra_av_cm2[c - 1] * 1e-4, 0.8245, 0});
+    return list;
+  }();
+  return spectra;
 }
 
-double calcTrackPsd(TrackSpectrum spectrum, double omega_rad_m) {
-  constexpr double kOmegaC = 0.8246, kOmegaR = 0.0206;                            // rad/m
-  const double a = spectrum == TrackSpectrum::kOreB176Low ? 4.032e-7 : 1.080e-6;  // m rad
-  const double w2 = omega_rad_m * omega_rad_m;
-  return a * kOmegaC * kOmegaC / ((w2 + kOmegaR * kOmegaR) * (w2 + kOmegaC * kOmegaC));
+std::string listTrackSpectra() {
+  std::string names;
+  for (const TrackSpectrum& s : getTrackSpectra()) names += (names.empty() ? "" : ", ") + s.name;
+  return names;
 }
 
-TabulatedProfile synthesizeTrackProfile(TrackSpectrum spectrum, const ProfileSynthesis& o) {
+const TrackSpectrum& findTrackSpectrum(const std::string& name) {
+  for (const TrackSpectrum& s : getTrackSpectra())
+    if (s.name == name) return s;
+  throw std::invalid_argument("unknown track spectrum \"" + name + "\" (expected one of " +
+                              listTrackSpectra() + ")");
+}
+
+double calcTrackPsd(const TrackSpectrum& spectrum, double omega_rad_m) {
+  const double w2 = omega_rad_m * omega_rad_m,
+               wc2 = spectrum.omega_c_rad_m * spectrum.omega_c_rad_m;
+  return spectrum.amplitude_m_rad * wc2 /
+         ((w2 + spectrum.omega_r_rad_m * spectrum.omega_r_rad_m) * (w2 + wc2));
+}
+
+double calcTrackVariance(const TrackSpectrum& spectrum, double shortest_m, double longest_m) {
+  const double w0 = 2.0 * M_PI / longest_m, w1 = 2.0 * M_PI / shortest_m;
+  // Integral of 1 / (W^2 + a^2) over [w0, w1]; 1/w0 - 1/w1 in the limit a = 0.
+  const auto integrate = [&](double a) {
+    return a == 0.0 ? 1.0 / w0 - 1.0 / w1 : (std::atan(w1 / a) - std::atan(w0 / a)) / a;
+  };
+  const double wc = spectrum.omega_c_rad_m, wr = spectrum.omega_r_rad_m;
+  // 1 / ((W^2 + wr^2)(W^2 + wc^2)) = (1 / (W^2 + wr^2) - 1 / (W^2 + wc^2)) / (wc^2 - wr^2)
+  return spectrum.amplitude_m_rad * wc * wc / (wc * wc - wr * wr) * (integrate(wr) - integrate(wc));
+}
+
+TabulatedProfile synthesizeTrackProfile(const TrackSpectrum& spectrum, const ProfileSynthesis& o) {
   const long n = std::lround(o.length_m / o.spacing_m);
   if (n < 4 || !(o.shortest_wavelength_m >= 2 * o.spacing_m) ||
       !(o.longest_wavelength_m > o.shortest_wavelength_m) ||

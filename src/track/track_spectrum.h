@@ -1,9 +1,14 @@
 // Standard vertical track-irregularity spectra and random profiles synthesized from them.
 //
-// ORE/ERRI B176 (ERRI B176/DT 290, 1993; as quoted in the issue):
-//   S(W) = A Wc^2 / ((W^2 + Wr^2) (W^2 + Wc^2)),  Wc = 0.8246 rad/m, Wr = 0.0206 rad/m,
-//   A = 4.032e-7 m rad (low level), 1.080e-6 m rad (high level).
-// S is taken as one-sided in m^2/(rad/m): the profile's variance is the integral of S over W > 0.
+// Every spectrum here has the form
+//   S(W) = A Wc^2 / ((W^2 + Wr^2) (W^2 + Wc^2))   in m^2/(rad/m), W in rad/m,
+// taken as one-sided: the profile's variance is the integral of S over W > 0.
+//   ORE/ERRI B176 (ERRI B176/DT 290, 1993; as quoted in the issue): Wc = 0.8246, Wr = 0.0206 rad/m,
+//     A = 4.032e-7 m rad (low level), 1.080e-6 m rad (high level).
+//   US FRA classes 1-6, vertical profile (Hamid, Rasmussen, Baluja, Yang, DOT/FRA/ORD-83/03.1,
+//     1983, as quoted in the secondary literature; see docs/validation.md for what was checked):
+//     S(W) = k Av Wc^2 / (W^2 (W^2 + Wc^2)), k = 0.25, Wc = 0.8245 rad/m, Av in cm^2 rad/m from
+//     1.2107 (class 1) to 0.0339 (class 6); here A = k Av 1e-4 and Wr = 0.
 #pragma once
 
 #include <string>
@@ -13,13 +18,28 @@
 
 namespace railsim {
 
-enum class TrackSpectrum { kOreB176Low, kOreB176High };
+struct TrackSpectrum {
+  std::string name;        // as given to --track, e.g. "ore-b176-low", "fra-class-6"
+  double amplitude_m_rad;  // A
+  double omega_c_rad_m;    // Wc
+  double omega_r_rad_m;    // Wr; 0 for the FRA classes, whose S grows as 1/W^2 at long wavelengths
+};
 
-// Throws std::invalid_argument for an unknown name; names: "ore-b176-low", "ore-b176-high".
-TrackSpectrum parseTrackSpectrum(const std::string& name);
+// The named spectra: ore-b176-low, ore-b176-high, fra-class-1 ... fra-class-6.
+const std::vector<TrackSpectrum>& getTrackSpectra();
 
-// S(W) in m^2/(rad/m) at spatial angular frequency W in rad/m.
-double calcTrackPsd(TrackSpectrum spectrum, double omega_rad_m);
+// Throws std::invalid_argument naming the known spectra when `name` is not one of them.
+const TrackSpectrum& findTrackSpectrum(const std::string& name);
+
+// "ore-b176-low, ore-b176-high, fra-class-1, ..." for messages and usage text.
+std::string listTrackSpectra();
+
+// S(W) in m^2/(rad/m) at spatial angular frequency W > 0 in rad/m.
+double calcTrackPsd(const TrackSpectrum& spectrum, double omega_rad_m);
+
+// Variance in m^2 of a profile with this spectrum between wavelengths shortest_m < longest_m:
+// the integral of S over 2 pi / longest .. 2 pi / shortest, in closed form (partial fractions).
+double calcTrackVariance(const TrackSpectrum& spectrum, double shortest_m, double longest_m);
 
 struct ProfileSynthesis {
   double length_m = 10000.0;  // the profile is periodic over this length
@@ -32,6 +52,7 @@ struct ProfileSynthesis {
 // z(s) = sum_k a_k cos(W_k s + phi_k) over the grid's wave numbers W_k = 2 pi k / length inside
 // the wavelength band, a_k = sqrt(2 S(W_k) dW), phases uniform from the seed; z, dz/ds, d2z/ds2
 // by inverse FFT, tabulated on [0, length]. The same seed gives the same profile.
-TabulatedProfile synthesizeTrackProfile(TrackSpectrum spectrum, const ProfileSynthesis& options);
+TabulatedProfile synthesizeTrackProfile(const TrackSpectrum& spectrum,
+                                        const ProfileSynthesis& options);
 
 }  // namespace railsim

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "support/test_paths.h"
+#include "track/track_spectrum.h"
 
 namespace railsim {
 namespace {
@@ -102,6 +103,29 @@ TEST_F(CliTest, RandomTrackIsTheSameForEverySpeedAndRun) {
   EXPECT_FALSE(at_130.empty());
   EXPECT_EQ(at_130, test::readText(one));
   EXPECT_NE(test::readText((dir_ / "both_80kmh.csv").string()), at_130);
+}
+
+TEST_F(CliTest, FraClassesAreTrackInputs) {
+  const std::string model = test::sourcePath("models/config1.urdf");
+  const std::string csv = (dir_ / "fra.csv").string();
+  const RunResult r = run("simulate " + model + " --track fra-class-4 --duration 0.2 --csv " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(test::readText(csv), "");
+  const RunResult bad = run("simulate " + model + " --track fra-class-0");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("fra-class-1, fra-class-2"), std::string::npos) << bad.err;
+}
+
+TEST_F(CliTest, SpectraListsEveryNamedSpectrumWithItsRms) {
+  const std::string csv = (dir_ / "spectra.csv").string();
+  const RunResult r = run("spectra --band 2,100 --csv " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const TrackSpectrum& spectrum : getTrackSpectra())
+    EXPECT_NE(r.out.find("\n" + spectrum.name + " "), std::string::npos) << spectrum.name;
+  const std::string text = test::readText(csv);
+  EXPECT_EQ(text.rfind("wavelength_m,omega_rad_m,S_ore-b176-low,", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 201);
+  EXPECT_EQ(run("spectra extra").status, 2);
 }
 
 TEST_F(CliTest, FrequencyCommandsWriteCsv) {

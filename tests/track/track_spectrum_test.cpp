@@ -1,5 +1,5 @@
-// Random profiles from the ORE B176 spectra: the synthesized PSD matches the target in every
-// octave band of the wavelength range, the variance is the spectrum's integral, seeds repeat.
+// Random profiles from the ORE B176 and FRA spectra: the synthesized PSD matches the target in
+// every octave band of the wavelength range, the variance is the spectrum's integral, seeds repeat.
 #include "track/track_spectrum.h"
 
 #include <gtest/gtest.h>
@@ -11,23 +11,58 @@
 namespace railsim {
 namespace {
 
-TEST(TrackSpectrum, OreB176FormulaAndLevels) {
-  // At W = Wc the formula is A / (2 (Wc^2 + Wr^2)) * ... evaluate directly:
-  const double wc = 0.8246, wr = 0.0206, w = 0.3;
-  EXPECT_DOUBLE_EQ(calcTrackPsd(TrackSpectrum::kOreB176Low, w),
-                   4.032e-7 * wc * wc / ((w * w + wr * wr) * (w * w + wc * wc)));
-  EXPECT_NEAR(
-      calcTrackPsd(TrackSpectrum::kOreB176High, w) / calcTrackPsd(TrackSpectrum::kOreB176Low, w),
-      1.080e-6 / 4.032e-7, 1e-12);
-  EXPECT_EQ(parseTrackSpectrum("ore-b176-high"), TrackSpectrum::kOreB176High);
-  EXPECT_THROW(parseTrackSpectrum("ore-b176"), std::invalid_argument);
+const TrackSpectrum& oreLow() {
+  return findTrackSpectrum("ore-b176-low");
+}
+const TrackSpectrum& oreHigh() {
+  return findTrackSpectrum("ore-b176-high");
 }
 
-TEST(TrackSpectrum, SynthesizedPsdMatchesTheTargetInEachOctaveBand) {
+TEST(TrackSpectrum, OreB176FormulaAndLevels) {
+  const double wc = 0.8246, wr = 0.0206, w = 0.3;
+  EXPECT_DOUBLE_EQ(calcTrackPsd(oreLow(), w),
+                   4.032e-7 * wc * wc / ((w * w + wr * wr) * (w * w + wc * wc)));
+  EXPECT_NEAR(calcTrackPsd(oreHigh(), w) / calcTrackPsd(oreLow(), w), 1.080e-6 / 4.032e-7, 1e-12);
+}
+
+TEST(TrackSpectrum, FraClassesFormulaUnitsAndOrder) {
+  // S = k Av Wc^2 / (W^2 (W^2 + Wc^2)) with Av in cm^2 rad/m, S in cm^2/(rad/m), k = 0.25.
+  const double wc = 0.8245, w = 0.3, k = 0.25, av_class4_cm2 = 0.5376;
+  const double s_cm2 = k * av_class4_cm2 * wc * wc / (w * w * (w * w + wc * wc));
+  EXPECT_NEAR(calcTrackPsd(findTrackSpectrum("fra-class-4"), w), s_cm2 * 1e-4, 1e-18);
+  // Better classes are smoother at every wave number; class 6 lies between the ORE levels at
+  // short wavelengths, where both families fall as A Wc^2 / W^4.
+  for (int c = 1; c < 6; ++c)
+    EXPECT_GT(calcTrackPsd(findTrackSpectrum("fra-class-" + std::to_string(c)), w),
+              calcTrackPsd(findTrackSpectrum("fra-class-" + std::to_string(c + 1)), w));
+  const double w_short = 2 * M_PI / 1.0;
+  const double fra6 = calcTrackPsd(findTrackSpectrum("fra-class-6"), w_short);
+  EXPECT_GT(fra6, calcTrackPsd(oreLow(), w_short));
+  EXPECT_LT(fra6, calcTrackPsd(oreHigh(), w_short));
+}
+
+TEST(TrackSpectrum, NamesAreListedAndUnknownNamesRejected) {
+  EXPECT_EQ(getTrackSpectra().size(), 8u);
+  EXPECT_EQ(findTrackSpectrum("fra-class-1").name, "fra-class-1");
+  EXPECT_EQ(listTrackSpectra().find("ore-b176-low, ore-b176-high, fra-class-1"), 0u);
+  try {
+    findTrackSpectrum("fra-class-7");
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("\"fra-class-7\" (expected one of ore-b176-low"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+class SynthesizedPsd : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SynthesizedPsd, MatchesTheTargetInEachOctaveBand) {
+  const TrackSpectrum& spectrum = findTrackSpectrum(GetParam());
   ProfileSynthesis options;
   options.length_m = 50000.0;
   options.seed = 42;
-  const TabulatedProfile profile = synthesizeTrackProfile(TrackSpectrum::kOreB176Low, options);
+  const TabulatedProfile profile = synthesizeTrackProfile(spectrum, options);
   const long n = std::lround(options.length_m / options.spacing_m);
   std::vector<double> z(n);
   for (long k = 0; k < n; ++k) z[k] = profile.calcAt(k * options.spacing_m).z_m;
@@ -43,7 +78,7 @@ TEST(TrackSpectrum, SynthesizedPsdMatchesTheTargetInEachOctaveBand) {
       const double wavelength = 1.0 / psd.frequency_Hz[k];
       if (wavelength > longest || wavelength <= longest / 2) continue;
       measured += psd.psd[k] / (2 * M_PI);  // m^2/(cycle/m) to m^2/(rad/m)
-      target += calcTrackPsd(TrackSpectrum::kOreB176Low, 2 * M_PI * psd.frequency_Hz[k]);
+      target += calcTrackPsd(spectrum, 2 * M_PI * psd.frequency_Hz[k]);
       ++bins;
     }
     ASSERT_GT(bins, 8);
@@ -52,13 +87,22 @@ TEST(TrackSpectrum, SynthesizedPsdMatchesTheTargetInEachOctaveBand) {
   EXPECT_EQ(bands, 7);
 }
 
+INSTANTIATE_TEST_SUITE_P(TrackSpectrum, SynthesizedPsd,
+                         // The other levels and classes scale these two shapes by a constant.
+                         ::testing::Values("ore-b176-low", "fra-class-6"), [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
 TEST(TrackSpectrum, VarianceIsTheIntegralOverTheBandAndSeedsRepeat) {
   ProfileSynthesis options;
   options.length_m = 5000.0;
-  const TabulatedProfile a = synthesizeTrackProfile(TrackSpectrum::kOreB176High, options);
-  const TabulatedProfile b = synthesizeTrackProfile(TrackSpectrum::kOreB176High, options);
+  const TabulatedProfile a = synthesizeTrackProfile(oreHigh(), options);
+  const TabulatedProfile b = synthesizeTrackProfile(oreHigh(), options);
   options.seed = 2;
-  const TabulatedProfile c = synthesizeTrackProfile(TrackSpectrum::kOreB176High, options);
+  const TabulatedProfile c = synthesizeTrackProfile(oreHigh(), options);
   double variance = 0.0, differs = 0.0;
   const long n = std::lround(options.length_m / options.spacing_m);
   for (long k = 0; k < n; ++k) {
@@ -68,18 +112,26 @@ TEST(TrackSpectrum, VarianceIsTheIntegralOverTheBandAndSeedsRepeat) {
     differs = std::max(differs, std::abs(a.calcAt(s).z_m - c.calcAt(s).z_m));
   }
   EXPECT_GT(differs, 1e-4);
-  // Integral of S over 2 pi / 150 .. 2 pi / 1 rad/m (midpoint rule, fine enough).
-  double integral = 0.0;
-  const double w0 = 2 * M_PI / 150, w1 = 2 * M_PI, dw = (w1 - w0) / 200000;
-  for (double w = w0 + dw / 2; w < w1; w += dw)
-    integral += calcTrackPsd(TrackSpectrum::kOreB176High, w) * dw;
-  EXPECT_NEAR(variance, integral, 0.03 * integral);  // discrete wave numbers at 2 pi / 5000
+  EXPECT_NEAR(variance, calcTrackVariance(oreHigh(), 1.0, 150.0),
+              0.03 * variance);  // discrete wave numbers at 2 pi / 5000
+}
+
+TEST(TrackSpectrum, VarianceInClosedFormIsTheIntegralOfThePsd) {
+  for (const TrackSpectrum& spectrum : getTrackSpectra()) {
+    // Midpoint rule over 2 pi / 150 .. 2 pi / 2 rad/m.
+    double integral = 0.0;
+    const int n = 200000;
+    const double w0 = 2 * M_PI / 150, dw = (M_PI - w0) / n;
+    for (int i = 0; i < n; ++i) integral += calcTrackPsd(spectrum, w0 + (i + 0.5) * dw) * dw;
+    EXPECT_NEAR(calcTrackVariance(spectrum, 2.0, 150.0), integral, 1e-7 * integral)
+        << spectrum.name;
+  }
 }
 
 TEST(TrackSpectrum, SlopeAndCurvatureAreTheProfilesDerivatives) {
   ProfileSynthesis options;
   options.length_m = 2000.0;
-  const TabulatedProfile p = synthesizeTrackProfile(TrackSpectrum::kOreB176Low, options);
+  const TabulatedProfile p = synthesizeTrackProfile(oreLow(), options);
   const double h = 1e-3;
   for (double s : {10.0, 333.3, 1500.02}) {
     EXPECT_NEAR(p.calcAt(s).slope, (p.calcAt(s + h).z_m - p.calcAt(s - h).z_m) / (2 * h), 1e-8);

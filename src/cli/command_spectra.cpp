@@ -1,0 +1,62 @@
+// railsim spectra: the named track-irregularity spectra, their RMS over a wavelength band (closed
+// form and from a synthesized profile), and S(W) as CSV for plotting.
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/spectrum.h"
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/track_options.h"
+#include "io/atomic_file.h"
+#include "track/track_spectrum.h"
+
+namespace railsim {
+
+int runSpectraCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words, {"--band", "--seed", "--csv"});
+  if (!args.positional().empty()) throw UsageError("spectra takes no positional argument");
+  const ProfileSynthesis synthesis = getProfileSynthesis(args, 0.0);
+  const double shortest = synthesis.shortest_wavelength_m, longest = synthesis.longest_wavelength_m;
+
+  out << "railsim spectra: S(W) = A Wc^2 / ((W^2 + Wr^2) (W^2 + Wc^2)), one-sided, m^2/(rad/m);\n"
+      << "rms over wavelengths " << shortest << "-" << longest << " m: the integral of S, and a "
+      << synthesis.length_m / 1000 << " km profile synthesized from seed " << synthesis.seed
+      << "\n\n";
+  out << std::left << std::setw(16) << "spectrum" << std::right << std::setw(12) << "A [m rad]"
+      << std::setw(12) << "Wc [rad/m]" << std::setw(12) << "Wr [rad/m]" << std::setw(14)
+      << "rms [mm]" << std::setw(18) << "profile rms [mm]"
+      << "\n";
+  for (const TrackSpectrum& spectrum : getTrackSpectra()) {
+    const TabulatedProfile profile = synthesizeTrackProfile(spectrum, synthesis);
+    const long n = std::lround(synthesis.length_m / synthesis.spacing_m);
+    std::vector<double> z(n);
+    for (long k = 0; k < n; ++k) z[k] = profile.calcAt(k * synthesis.spacing_m).z_m;
+    out << std::left << std::setw(16) << spectrum.name << std::right << std::setprecision(4)
+        << std::setw(12) << spectrum.amplitude_m_rad << std::setw(12) << spectrum.omega_c_rad_m
+        << std::setw(12) << spectrum.omega_r_rad_m << std::setw(14)
+        << 1e3 * std::sqrt(calcTrackVariance(spectrum, shortest, longest)) << std::setw(18)
+        << 1e3 * calcRms(z) << "\n";
+  }
+  if (args.has("--csv")) {
+    // 200 wave numbers, evenly spaced in log W, across the band.
+    std::ostringstream csv;
+    csv << std::setprecision(10) << "wavelength_m,omega_rad_m";
+    for (const TrackSpectrum& spectrum : getTrackSpectra()) csv << ",S_" << spectrum.name;
+    csv << "\n";
+    const double w0 = 2 * M_PI / longest, w1 = 2 * M_PI / shortest;
+    for (int k = 0; k < 200; ++k) {
+      const double w = w0 * std::pow(w1 / w0, k / 199.0);
+      csv << 2 * M_PI / w << "," << w;
+      for (const TrackSpectrum& spectrum : getTrackSpectra())
+        csv << "," << calcTrackPsd(spectrum, w);
+      csv << "\n";
+    }
+    writeFileAtomically(args.get("--csv"), csv.str());
+    out << "\nwrote " << args.get("--csv") << "\n";
+  }
+  return 0;
+}
+
+}  // namespace railsim
