@@ -55,6 +55,24 @@ void BM_StateSpace(benchmark::State& state) {
   setLabel(state);
 }
 
+// The same runs into one TimeHistory kept across iterations: the engine's own cost, without the
+// first touch of a fresh output buffer (about 0.5 MB per simulated second) that BM_StateSpace pays.
+void BM_StateSpaceReusedOutput(benchmark::State& state) {
+  const VehicleDescription vehicle = loadVehicle(modelPath(state.range(0)));
+  const StateSpaceModel model(vehicle);
+  const auto input = makeInput(state.range(1), vehicle);
+  const SimulationOptions options{kDuration_s, 1e-3};
+  const StateSpaceSimulator simulator(model, vehicle, options.output_interval_s);
+  TimeHistory history;
+  for (auto _ : state) {
+    simulator.simulate(*input, options, history);
+    benchmark::DoNotOptimize(history.columns.back().data());
+  }
+  state.counters["realtime_factor"] =
+      benchmark::Counter(kDuration_s * state.iterations(), benchmark::Counter::kIsRate);
+  setLabel(state);
+}
+
 void BM_Simbody(benchmark::State& state) {
   const VehicleDescription vehicle = loadVehicle(modelPath(state.range(0)));
   const StateSpaceModel layout(vehicle);
@@ -107,6 +125,7 @@ void BM_InputEvaluation(benchmark::State& state) {
 }
 
 BENCHMARK(BM_StateSpace)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StateSpaceReusedOutput)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Simbody)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimbodyRealizeAcceleration)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StateSpaceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);

@@ -99,32 +99,40 @@ Eigen::MatrixXd StateSpaceSimulator::calcOutputMap() const {
 
 TimeHistory StateSpaceSimulator::simulate(const WheelsetExcitation& excitation,
                                           const SimulationOptions& options) const {
+  TimeHistory history;
+  simulate(excitation, options, history);
+  return history;
+}
+
+void StateSpaceSimulator::simulate(const WheelsetExcitation& excitation,
+                                   const SimulationOptions& options, TimeHistory& history) const {
   if (std::abs(options.output_interval_s - step_s_) > 1e-12 * step_s_)
     throw std::invalid_argument("the state-space engine samples at its step");
-  TimeHistory history;
   history.names = makeChannelNames(vehicle_, model_);
   const int m = static_cast<int>(model_.getBC().cols()), n = model_.getNumStates();
   const long steps = std::lround(options.duration_s / step_s_);
 
   // p = [v; u_k; h u_k'; u_{k+1}; h u_{k+1}']: the step reads all of it, the outputs its head.
-  // Samples go row by row into one buffer, transposed into the columns at the end.
+  // Each sample goes straight into the history's columns (resized, so their storage is reused).
   Eigen::VectorXd p = Eigen::VectorXd::Zero(n + 4 * m), v_next(n);
   const long channels = output_map_.rows();
-  Eigen::MatrixXd rows(channels, steps + 1);  // column k: the outputs at sample k
+  history.columns.resize(channels + 1);
+  for (std::vector<double>& column : history.columns) column.resize(steps + 1);
+  Eigen::VectorXd sample(channels);
+  const auto record = [&](long k) {
+    sample.noalias() = output_map_ * p.head(n + 2 * m);
+    history.columns[0][k] = k * step_s_;
+    for (long c = 0; c < channels; ++c) history.columns[c + 1][k] = sample(c);
+  };
   calcInput(excitation, 0.0, p.segment(n, m), p.segment(n + m, m));
-  rows.col(0).noalias() = output_map_ * p.head(n + 2 * m);
+  record(0);
   for (long k = 1; k <= steps; ++k) {
     calcInput(excitation, k * step_s_, p.segment(n + 2 * m, m), p.segment(n + 3 * m, m));
     v_next.noalias() = step_map_ * p;
     p.head(n) = v_next;
     p.segment(n, 2 * m) = p.tail(2 * m);
-    rows.col(k).noalias() = output_map_ * p.head(n + 2 * m);
+    record(k);
   }
-  history.columns.assign(channels + 1, std::vector<double>(steps + 1));
-  for (long k = 0; k <= steps; ++k) history.columns[0][k] = k * step_s_;
-  for (long c = 0; c < channels; ++c)
-    for (long k = 0; k <= steps; ++k) history.columns[c + 1][k] = rows(c, k);
-  return history;
 }
 
 }  // namespace railsim

@@ -28,6 +28,10 @@ class StateSpaceSimulator {
   // makeChannelNames(). options.output_interval_s must equal the step given here.
   TimeHistory simulate(const WheelsetExcitation& excitation,
                        const SimulationOptions& options) const;
+  // The same into `history`, reusing its columns' storage: repeated runs (speeds, sweeps, studies)
+  // then touch no fresh memory, which on this kind of machine costs more than the steps themselves.
+  void simulate(const WheelsetExcitation& excitation, const SimulationOptions& options,
+                TimeHistory& history) const;
 
   // One step from v with the inputs w at both ends; exposed for benchmarks and tests.
   Eigen::VectorXd step(const Eigen::VectorXd& v, const Eigen::VectorXd& w) const {

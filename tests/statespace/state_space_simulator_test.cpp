@@ -1,5 +1,6 @@
 // The exact-discretisation integrator: the free response is the matrix exponential's, a lifted
-// track ends in a rigid lift, and a harmonic track settles on the frequency response.
+// track ends in a rigid lift, a harmonic track settles on the frequency response, and a reused
+// history holds the new run only.
 #include "statespace/state_space_simulator.h"
 
 #include <gtest/gtest.h>
@@ -64,6 +65,22 @@ TEST_P(StateSpaceSimulatorTest, HarmonicTrackSettlesOnTheFrequencyResponse) {
     EXPECT_NEAR(column[last], expected, 1e-6 * std::abs(x) + 1e-12)
         << model_.getFreeCoordinates()[k].name;
   }
+}
+
+TEST_P(StateSpaceSimulatorTest, ReusedHistoryHoldsExactlyTheNewRun) {
+  const ProfileExcitation track(std::make_shared<HarmonicProfile>(7.0, 1e-3), 30.0,
+                                calcWheelsetOffsets(vehicle_));
+  const StateSpaceSimulator simulator(model_, vehicle_, 1e-3);
+  SimulationOptions longer, shorter;
+  longer.duration_s = 0.8;
+  shorter.duration_s = 0.3;
+  TimeHistory reused;
+  simulator.simulate(track, longer, reused);  // leaves longer columns behind
+  simulator.simulate(track, shorter, reused);
+  const TimeHistory fresh = simulator.simulate(track, shorter);
+  EXPECT_EQ(reused.names, fresh.names);
+  EXPECT_EQ(reused.columns, fresh.columns);
+  EXPECT_EQ(reused.getNumSamples(), 301u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vehicles, StateSpaceSimulatorTest,
