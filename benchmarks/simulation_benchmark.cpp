@@ -38,39 +38,31 @@ std::unique_ptr<ProfileExcitation> makeInput(int input, const VehicleDescription
   return std::make_unique<ProfileExcitation>(profile, kSpeed_m_s, calcWheelsetOffsets(vehicle));
 }
 
-void setLabel(benchmark::State& state) {
+void setLabel(benchmark::State& state, const std::string& suffix = "") {
   state.SetLabel("config" + std::to_string(state.range(0)) +
-                 (state.range(1) == 0 ? " harmonic" : " sines-0.5-60Hz"));
+                 (state.range(1) == 0 ? " harmonic" : " sines-0.5-60Hz") + suffix);
 }
 
+// Argument 2: 0 returns a fresh TimeHistory per run, as one CLI run does; 1 reuses one across runs,
+// the engine's own cost without the first touch of new output pages (about 0.25 MB per simulated
+// second).
 void BM_StateSpace(benchmark::State& state) {
   const VehicleDescription vehicle = loadVehicle(modelPath(state.range(0)));
   const StateSpaceModel model(vehicle);
   const auto input = makeInput(state.range(1), vehicle);
   const SimulationOptions options{kDuration_s, 1e-3};
   const StateSpaceSimulator simulator(model, vehicle, options.output_interval_s);
-  for (auto _ : state) benchmark::DoNotOptimize(simulator.simulate(*input, options));
-  state.counters["realtime_factor"] =
-      benchmark::Counter(kDuration_s * state.iterations(), benchmark::Counter::kIsRate);
-  setLabel(state);
-}
-
-// The same runs into one TimeHistory kept across iterations: the engine's own cost, without the
-// first touch of a fresh output buffer (about 0.5 MB per simulated second) that BM_StateSpace pays.
-void BM_StateSpaceReusedOutput(benchmark::State& state) {
-  const VehicleDescription vehicle = loadVehicle(modelPath(state.range(0)));
-  const StateSpaceModel model(vehicle);
-  const auto input = makeInput(state.range(1), vehicle);
-  const SimulationOptions options{kDuration_s, 1e-3};
-  const StateSpaceSimulator simulator(model, vehicle, options.output_interval_s);
-  TimeHistory history;
+  TimeHistory reused;
   for (auto _ : state) {
-    simulator.simulate(*input, options, history);
-    benchmark::DoNotOptimize(history.columns.back().data());
+    if (state.range(2) == 0)
+      benchmark::DoNotOptimize(simulator.simulate(*input, options));
+    else
+      simulator.simulate(*input, options, reused);
+    benchmark::DoNotOptimize(reused.columns.data());
   }
   state.counters["realtime_factor"] =
       benchmark::Counter(kDuration_s * state.iterations(), benchmark::Counter::kIsRate);
-  setLabel(state);
+  setLabel(state, state.range(2) == 1 ? ", reused output" : "");
 }
 
 void BM_Simbody(benchmark::State& state) {
@@ -124,8 +116,7 @@ void BM_InputEvaluation(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0 ? "harmonic" : "sines-0.5-60Hz tabulated");
 }
 
-BENCHMARK(BM_StateSpace)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StateSpaceReusedOutput)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StateSpace)->ArgsProduct({{1, 2}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Simbody)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimbodyRealizeAcceleration)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StateSpaceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
