@@ -42,6 +42,42 @@ std::string nameAirSpringMode(const Eigen::VectorXcd& y) {
   return "in-phase air-spring relaxation";
 }
 
+// Eigenvalues this close (relative to |lambda|) are taken as one repeated eigenvalue: the solver's
+// basis of its eigenspace is arbitrary, e.g. mixing the two identical bogies' pitch.
+constexpr double kRepeatedTolerance = 1e-7;
+
+// Within each repeated eigenvalue (Im >= 0) of `values`, replaces the solver's eigenvectors by the
+// combinations that each move one coordinate of the cluster's k most independent ones and leave
+// the other k-1 at rest. `weight` scales the rows of the displacement part (sqrt of inertia) so
+// that the choice compares kinetic-energy shares.
+void localizeRepeatedModes(const Eigen::VectorXcd& values, Eigen::MatrixXcd& vectors, int offset,
+                           const Eigen::VectorXd& weight) {
+  const double scale = values.cwiseAbs().maxCoeff();
+  std::vector<bool> done(values.size(), false);
+  for (int j = 0; j < values.size(); ++j) {
+    if (done[j] || values(j).imag() < -1e-12 * scale) continue;
+    std::vector<int> cluster{j};
+    for (int i = j + 1; i < values.size(); ++i)
+      if (!done[i] && std::abs(values(i) - values(j)) <= kRepeatedTolerance * std::abs(values(j)))
+        cluster.push_back(i);
+    for (int i : cluster) done[i] = true;
+    const int k = static_cast<int>(cluster.size());
+    if (k < 2) continue;
+    Eigen::MatrixXcd basis(vectors.rows(), k);
+    for (int c = 0; c < k; ++c) basis.col(c) = vectors.col(cluster[c]);
+    // Pivoted QR of the weighted displacement rows picks the k most independent coordinates.
+    const Eigen::MatrixXcd rows =
+        (weight.asDiagonal() * basis.middleRows(offset, weight.size())).transpose();
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(rows);
+    if (qr.rank() < k) continue;
+    Eigen::MatrixXcd pivot_rows(k, k);
+    for (int c = 0; c < k; ++c)
+      pivot_rows.row(c) = basis.row(offset + qr.colsPermutation().indices()(c));
+    const Eigen::MatrixXcd localized = basis * pivot_rows.inverse();
+    for (int c = 0; c < k; ++c) vectors.col(cluster[c]) = localized.col(c);
+  }
+}
+
 }  // namespace
 
 std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle,
@@ -54,7 +90,8 @@ std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescripti
 
   Eigen::EigenSolver<Eigen::MatrixXd> solver(a);
   const Eigen::VectorXcd values = solver.eigenvalues();
-  const Eigen::MatrixXcd vectors = solver.eigenvectors();
+  Eigen::MatrixXcd vectors = solver.eigenvectors();
+  localizeRepeatedModes(values, vectors, model.displacementOffset(), inertia.cwiseSqrt());
   const double scale = values.cwiseAbs().maxCoeff();
 
   std::vector<Mode> modes;
@@ -89,8 +126,11 @@ std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescripti
     }
     modes.push_back(mode);
   }
+  // By frequency; a repeated one in the order of its modes' dominant coordinates.
   std::sort(modes.begin(), modes.end(), [](const Mode& l, const Mode& r) {
-    return l.natural_angular_frequency_rad_s < r.natural_angular_frequency_rad_s;
+    const double wl = l.natural_angular_frequency_rad_s, wr = r.natural_angular_frequency_rad_s;
+    if (std::abs(wl - wr) <= kRepeatedTolerance * std::max(wl, wr)) return l.dominant < r.dominant;
+    return wl < wr;
   });
   return modes;
 }

@@ -30,7 +30,10 @@ struct Mode {
 
 // Modes of the state matrix `a` whose state vector is {x_F'; x_F; y} (layout of `model`), sorted by
 // natural frequency. The dominant coordinate is the one holding the largest share of the mode's
-// kinetic energy (M_FF |x_k|^2): the comparison of a metre with a radian is avoided.
+// kinetic energy (M_FF |x_k|^2): the comparison of a metre with a radian is avoided. A repeated
+// eigenvalue (within 1e-7 relative, e.g. two identical bogies' pitch) gets the basis of its
+// eigenspace in which each mode moves one of the cluster's most independent coordinates and leaves
+// the others at rest, ordered by that coordinate.
 std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle,
                             const Eigen::MatrixXd& a);
 

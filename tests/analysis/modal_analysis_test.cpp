@@ -128,6 +128,29 @@ TEST(Config2Modes, CarbodyBounceLiesBetweenTheAirSpringLimits) {
   EXPECT_LT(bounce.natural_angular_frequency_rad_s, w_locked);
 }
 
+TEST(RepeatedModes, IdenticalBogiesPitchOneAtATime) {
+  // The two bogies' pitch share one eigenvalue; any combination is a mode, and the table should
+  // show each bogie pitching alone, bogie_1 first, not the solver's arbitrary mixture.
+  for (const char* path : {"models/config1.urdf", "models/config2.urdf"}) {
+    const VehicleDescription v = loadVehicle(test::sourcePath(path));
+    const StateSpaceModel model(v);
+    const std::vector<Mode> modes = calcModes(model, v);
+    const std::vector<Coordinate>& free = model.getFreeCoordinates();
+    std::vector<int> pitch;  // free-coordinate index of each bogie's pitch
+    for (int k = 0; k < static_cast<int>(free.size()); ++k)
+      if (free[k].kind == Coordinate::Kind::kPitch && v.bodies[free[k].body].name != "carbody")
+        pitch.push_back(k);
+    ASSERT_EQ(pitch.size(), 2u);
+    const Mode& first = findMode(modes, "bogie pitch (bogie_1)");
+    const Mode& second = findMode(modes, "bogie pitch (bogie_2)");
+    EXPECT_LT(&first, &second) << path;  // sorted by dominant coordinate within the pair
+    EXPECT_NEAR(first.amplitude[pitch[0]], 1.0, 1e-9) << path;
+    EXPECT_LT(first.amplitude[pitch[1]], 1e-9) << path;
+    EXPECT_NEAR(second.amplitude[pitch[1]], 1.0, 1e-9) << path;
+    EXPECT_LT(second.amplitude[pitch[0]], 1e-9) << path;
+  }
+}
+
 TEST(ModeCount, OneToSixBendingModesWork) {
   for (int n = 1; n <= 6; ++n) {
     LoadOptions options;
