@@ -49,33 +49,44 @@ constexpr double kRepeatedTolerance = 1e-7;
 // Within each repeated eigenvalue (Im >= 0) of `values`, replaces the solver's eigenvectors by the
 // combinations that each move one coordinate of the cluster's k most independent ones and leave
 // the other k-1 at rest. `weight` scales the rows of the displacement part (sqrt of inertia) so
-// that the choice compares kinetic-energy shares.
-void localizeRepeatedModes(const Eigen::VectorXcd& values, Eigen::MatrixXcd& vectors, int offset,
-                           const Eigen::VectorXd& weight) {
+// that the choice compares kinetic-energy shares. A cluster whose combinations would not be
+// eigenvectors of `a` to 1e-8 (nearly defective, or two close but distinct eigenvalues) keeps the
+// solver's vectors. Returns, per eigenvalue, the index of the first eigenvalue of its cluster.
+std::vector<int> localizeRepeatedModes(const Eigen::MatrixXd& a, const Eigen::VectorXcd& values,
+                                       Eigen::MatrixXcd& vectors, int offset,
+                                       const Eigen::VectorXd& weight) {
   const double scale = values.cwiseAbs().maxCoeff();
-  std::vector<bool> done(values.size(), false);
+  std::vector<int> cluster_of(values.size(), -1);
   for (int j = 0; j < values.size(); ++j) {
-    if (done[j] || values(j).imag() < -1e-12 * scale) continue;
+    if (cluster_of[j] >= 0) continue;
     std::vector<int> cluster{j};
     for (int i = j + 1; i < values.size(); ++i)
-      if (!done[i] && std::abs(values(i) - values(j)) <= kRepeatedTolerance * std::abs(values(j)))
+      if (cluster_of[i] < 0 &&
+          std::abs(values(i) - values(j)) <= kRepeatedTolerance * std::abs(values(j)))
         cluster.push_back(i);
-    for (int i : cluster) done[i] = true;
+    for (int i : cluster) cluster_of[i] = j;
     const int k = static_cast<int>(cluster.size());
-    if (k < 2) continue;
+    if (k < 2 || values(j).imag() < -1e-12 * scale) continue;
     Eigen::MatrixXcd basis(vectors.rows(), k);
     for (int c = 0; c < k; ++c) basis.col(c) = vectors.col(cluster[c]);
     // Pivoted QR of the weighted displacement rows picks the k most independent coordinates.
     const Eigen::MatrixXcd rows =
         (weight.asDiagonal() * basis.middleRows(offset, weight.size())).transpose();
-    const Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(rows);
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(rows.rows(), rows.cols());
+    qr.setThreshold(1e-8);
+    qr.compute(rows);
     if (qr.rank() < k) continue;
     Eigen::MatrixXcd pivot_rows(k, k);
     for (int c = 0; c < k; ++c)
       pivot_rows.row(c) = basis.row(offset + qr.colsPermutation().indices()(c));
-    const Eigen::MatrixXcd localized = basis * pivot_rows.inverse();
+    // localized = basis * pivot_rows^-1, i.e. the identity on the pivot rows.
+    const Eigen::MatrixXcd localized =
+        pivot_rows.transpose().partialPivLu().solve(basis.transpose()).transpose();
+    const Eigen::MatrixXcd residual = a * localized - values(j) * localized;
+    if (residual.norm() > 1e-8 * a.norm() * localized.norm()) continue;
     for (int c = 0; c < k; ++c) vectors.col(cluster[c]) = localized.col(c);
   }
+  return cluster_of;
 }
 
 }  // namespace
@@ -91,10 +102,12 @@ std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescripti
   Eigen::EigenSolver<Eigen::MatrixXd> solver(a);
   const Eigen::VectorXcd values = solver.eigenvalues();
   Eigen::MatrixXcd vectors = solver.eigenvectors();
-  localizeRepeatedModes(values, vectors, model.displacementOffset(), inertia.cwiseSqrt());
+  const std::vector<int> cluster_of =
+      localizeRepeatedModes(a, values, vectors, model.displacementOffset(), inertia.cwiseSqrt());
   const double scale = values.cwiseAbs().maxCoeff();
 
   std::vector<Mode> modes;
+  std::vector<double> sort_key;  // |lambda| of the mode's cluster, so that a cluster stays together
   for (int j = 0; j < values.size(); ++j) {
     Mode mode;
     mode.eigenvalue = values(j);
@@ -125,14 +138,18 @@ std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescripti
       if (!mode.oscillatory) mode.name += " (overdamped)";
     }
     modes.push_back(mode);
+    sort_key.push_back(std::abs(values(cluster_of[j])));
   }
   // By frequency; a repeated one in the order of its modes' dominant coordinates.
-  std::sort(modes.begin(), modes.end(), [](const Mode& l, const Mode& r) {
-    const double wl = l.natural_angular_frequency_rad_s, wr = r.natural_angular_frequency_rad_s;
-    if (std::abs(wl - wr) <= kRepeatedTolerance * std::max(wl, wr)) return l.dominant < r.dominant;
-    return wl < wr;
+  std::vector<size_t> order(modes.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t l, size_t r) {
+    if (sort_key[l] != sort_key[r]) return sort_key[l] < sort_key[r];
+    return modes[l].dominant < modes[r].dominant;
   });
-  return modes;
+  std::vector<Mode> sorted;
+  for (size_t k : order) sorted.push_back(std::move(modes[k]));
+  return sorted;
 }
 
 std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle) {

@@ -16,7 +16,10 @@ std::vector<double> getSpeeds(const Arguments& args) {
 std::pair<double, double> getBand(const Arguments& args) {
   const std::vector<double> band = args.getPositiveList("--band", "1,150");
   if (band.size() != 2 || band[0] >= band[1])
-    throw UsageError("--band expects SHORTEST,LONGEST wavelengths in m, e.g. 1,150");
+    throw UsageError(
+        "--band expects SHORTEST,LONGEST wavelengths in m with SHORTEST < LONGEST, "
+        "e.g. 1,150, got \"" +
+        args.get("--band") + "\"");
   return {band[0], band[1]};
 }
 
@@ -26,11 +29,13 @@ ProfileSynthesis getProfileSynthesis(const Arguments& args, double needed_length
   synthesis.shortest_wavelength_m = shortest;
   synthesis.longest_wavelength_m = longest;
   synthesis.spacing_m = std::min(0.05, shortest / 20.0);
-  // A fixed period (10 km, or whole multiples of it for longer runs) keeps the profile the same for
-  // every speed and every run with the same seed.
-  const double needed = std::max(needed_length_m, 2.0 * longest);
+  // A fixed period (10 km, or whole multiples of it for longer runs or bands) keeps the profile the
+  // same for every speed and every run with the same seed. At least 20 periods of the longest
+  // wavelength keep the discrete wave numbers' variance within a few % of the spectrum's integral
+  // (the FRA spectra carry most of it near the long cut-off).
+  const double needed = std::max(needed_length_m, 20.0 * longest);
   synthesis.length_m = 10000.0 * std::ceil(needed / 10000.0);
-  synthesis.seed = static_cast<unsigned>(args.getPositive("--seed", 1.0));
+  synthesis.seed = static_cast<unsigned>(args.getInt("--seed", 1, 0, 2147483647));
   return synthesis;
 }
 

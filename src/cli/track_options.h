@@ -27,8 +27,8 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
 // --band SHORTEST,LONGEST wavelengths in m (default 1,150). Throws UsageError.
 std::pair<double, double> getBand(const Arguments& args);
 
-// The synthesis of a random profile from --band and --seed (default 1), periodic over a whole
-// number of 10 km and at least `needed_length_m` and twice the longest wavelength long.
+// The synthesis of a random profile from --band and --seed (an integer, default 1), periodic over
+// a whole number of 10 km and at least `needed_length_m` and 20 longest wavelengths long.
 ProfileSynthesis getProfileSynthesis(const Arguments& args, double needed_length_m);
 
 // --speed as a comma-separated list of km/h (default 100), returned in m/s.

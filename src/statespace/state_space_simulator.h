@@ -30,6 +30,7 @@ class StateSpaceSimulator {
                        const SimulationOptions& options) const;
   // The same into `history`, reusing its columns' storage: repeated runs (speeds, sweeps, studies)
   // then touch no fresh memory, which on this kind of machine costs more than the steps themselves.
+  // If the excitation throws, `history` is left partly overwritten.
   void simulate(const WheelsetExcitation& excitation, const SimulationOptions& options,
                 TimeHistory& history) const;
 

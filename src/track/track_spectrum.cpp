@@ -44,12 +44,15 @@ double calcTrackPsd(const TrackSpectrum& spectrum, double omega_rad_m) {
 }
 
 double calcTrackVariance(const TrackSpectrum& spectrum, double shortest_m, double longest_m) {
-  const double w0 = 2.0 * M_PI / longest_m, w1 = 2.0 * M_PI / shortest_m;
-  // Integral of 1 / (W^2 + a^2) over [w0, w1]; 1/w0 - 1/w1 in the limit a = 0.
-  const auto integrate = [&](double a) {
-    return a == 0.0 ? 1.0 / w0 - 1.0 / w1 : (std::atan(w1 / a) - std::atan(w0 / a)) / a;
-  };
   const double wc = spectrum.omega_c_rad_m, wr = spectrum.omega_r_rad_m;
+  if (!(shortest_m > 0.0 && longest_m > shortest_m) || !(wc > wr && wr >= 0.0))
+    throw std::invalid_argument("the band variance needs 0 < shortest < longest and Wc > Wr >= 0");
+  const double w0 = 2.0 * M_PI / longest_m, w1 = 2.0 * M_PI / shortest_m;
+  // Integral of 1 / (W^2 + a^2) over [w0, w1], as one arctangent (no cancellation for small a);
+  // 1/w0 - 1/w1 in the limit a = 0.
+  const auto integrate = [&](double a) {
+    return a == 0.0 ? 1.0 / w0 - 1.0 / w1 : std::atan(a * (w1 - w0) / (a * a + w0 * w1)) / a;
+  };
   // 1 / ((W^2 + wr^2)(W^2 + wc^2)) = (1 / (W^2 + wr^2) - 1 / (W^2 + wc^2)) / (wc^2 - wr^2)
   return spectrum.amplitude_m_rad * wc * wc / (wc * wc - wr * wr) * (integrate(wr) - integrate(wc));
 }

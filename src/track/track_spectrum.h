@@ -39,6 +39,7 @@ double calcTrackPsd(const TrackSpectrum& spectrum, double omega_rad_m);
 
 // Variance in m^2 of a profile with this spectrum between wavelengths shortest_m < longest_m:
 // the integral of S over 2 pi / longest .. 2 pi / shortest, in closed form (partial fractions).
+// Throws std::invalid_argument unless 0 < shortest < longest and Wc > Wr >= 0.
 double calcTrackVariance(const TrackSpectrum& spectrum, double shortest_m, double longest_m);
 
 struct ProfileSynthesis {

@@ -126,6 +126,11 @@ TEST_F(CliTest, SpectraListsEveryNamedSpectrumWithItsRms) {
   EXPECT_EQ(text.rfind("wavelength_m,omega_rad_m,S_ore-b176-low,", 0), 0u);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 201);
   EXPECT_EQ(run("spectra extra").status, 2);
+  EXPECT_EQ(run("spectra --seed 2.5").status, 2);
+  const RunResult band = run("spectra --band 5,1");
+  EXPECT_EQ(band.status, 2);
+  EXPECT_NE(band.err.find("SHORTEST < LONGEST, e.g. 1,150, got \"5,1\""), std::string::npos)
+      << band.err;
 }
 
 TEST_F(CliTest, FrequencyCommandsWriteCsv) {

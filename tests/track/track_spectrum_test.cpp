@@ -126,6 +126,8 @@ TEST(TrackSpectrum, VarianceInClosedFormIsTheIntegralOfThePsd) {
     EXPECT_NEAR(calcTrackVariance(spectrum, 2.0, 150.0), integral, 1e-7 * integral)
         << spectrum.name;
   }
+  EXPECT_THROW(calcTrackVariance(oreLow(), 5.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(calcTrackVariance(oreLow(), 0.0, 1.0), std::invalid_argument);
 }
 
 TEST(TrackSpectrum, SlopeAndCurvatureAreTheProfilesDerivatives) {
