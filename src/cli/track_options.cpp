@@ -39,8 +39,10 @@ ProfileSynthesis getProfileSynthesis(const Arguments& args, double needed_length
   return synthesis;
 }
 
-TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
-                          double travel_m) {
+namespace {
+
+TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& vehicle,
+                            double travel_m) {
   const std::string input = args.get("--track", "harmonic");
   if (input == "harmonic")
     return {std::make_shared<HarmonicProfile>(args.getPositive("--wavelength", 10.86),
@@ -70,6 +72,18 @@ TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehic
   const ProfileSynthesis synthesis = getProfileSynthesis(args, vehicle_length + travel_m + 10.0);
   return {std::make_shared<TabulatedProfile>(synthesizeTrackProfile(*spectrum, synthesis)),
           vehicle_length + 5.0};
+}
+
+}  // namespace
+
+TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
+                          double travel_m) {
+  TrackInput track = makeProfileInput(args, vehicle, travel_m);
+  // The fade starts under the front wheelset, so every wheelset starts on level track.
+  if (args.has("--lead-in"))
+    track.profile = std::make_shared<FadeInProfile>(track.profile, track.front_start_m,
+                                                    args.getPositive("--lead-in", 1.0));
+  return track;
 }
 
 }  // namespace railsim

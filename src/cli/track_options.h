@@ -19,8 +19,10 @@ struct TrackInput {
   double front_start_m = 0.0;
 };
 
-// Options read: --track, --wavelength, --amplitude, --height, --ramp, --seed, --band. A random
-// profile is synthesized once, long enough for `travel_m` of running. Throws UsageError.
+// Options read: --track, --wavelength, --amplitude, --height, --ramp, --seed, --band, --lead-in.
+// A random profile is synthesized once, long enough for `travel_m` of running. With --lead-in M
+// the profile is faded in over the M metres ahead of the front wheelset's start. Throws
+// UsageError.
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
                           double travel_m);
 
@@ -35,7 +37,8 @@ ProfileSynthesis getProfileSynthesis(const Arguments& args, double needed_length
 std::vector<double> getSpeeds(const Arguments& args);
 
 // The option names read above, for Arguments' list of known options.
-inline const char* const kTrackOptions[] = {"--track",  "--speed", "--wavelength", "--amplitude",
-                                            "--height", "--ramp",  "--seed",       "--band"};
+inline const char* const kTrackOptions[] = {"--track",     "--speed",  "--wavelength",
+                                            "--amplitude", "--height", "--ramp",
+                                            "--seed",      "--band",   "--lead-in"};
 
 }  // namespace railsim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace railsim {
 
@@ -57,6 +58,26 @@ ProfilePoint StepProfile::calcAt(double s_m) const {
   const double x = scale * (s_m - start_m_ - 0.5 * ramp_length_m_);
   const double slope = height_m_ * scale / std::sqrt(M_PI) * std::exp(-x * x);  // dz/ds
   return {0.5 * height_m_ * (1.0 + std::erf(x)), slope, -2.0 * x * scale * slope};
+}
+
+FadeInProfile::FadeInProfile(std::shared_ptr<const TrackProfile> source, double start_m,
+                             double length_m)
+    : source_(std::move(source)), start_m_(start_m), length_m_(length_m) {
+  if (!source_ || !(length_m > 0.0))
+    throw std::invalid_argument("a fade-in needs a profile and a length > 0");
+}
+
+ProfilePoint FadeInProfile::calcAt(double s_m) const {
+  if (s_m <= start_m_) return {};
+  const ProfilePoint p = source_->calcAt(s_m);
+  const double x = (s_m - start_m_) / length_m_;
+  if (x >= 1.0) return p;
+  // w and its derivatives with respect to s.
+  const double w = x * x * x * (10.0 + x * (-15.0 + 6.0 * x));
+  const double dw = 30.0 * x * x * (1.0 - x) * (1.0 - x) / length_m_;
+  const double ddw = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (length_m_ * length_m_);
+  return {w * p.z_m, dw * p.z_m + w * p.slope,
+          ddw * p.z_m + 2.0 * dw * p.slope + w * p.curvature_per_m};
 }
 
 TabulatedProfile::TabulatedProfile(const TrackProfile& source, double start_m, double end_m,

@@ -82,6 +82,22 @@ class StepProfile : public TrackProfile {
   double height_m_, ramp_length_m_, start_m_;
 };
 
+// Another profile faded in over [start, start + length] by the quintic smoothstep
+// w(x) = 10 x^3 - 15 x^4 + 6 x^5, x = (s - start) / length, whose slope and curvature vanish at
+// both ends: level track before `start`, the source after the fade, continuous z, z', z''.
+// A run whose wheelsets all start before `start` begins at rest on level track, without the
+// start-up transient of a profile that is already away from zero under the wheels.
+class FadeInProfile : public TrackProfile {
+ public:
+  // Throws std::invalid_argument for a length that is not positive or a null source.
+  FadeInProfile(std::shared_ptr<const TrackProfile> source, double start_m, double length_m);
+  ProfilePoint calcAt(double s_m) const override;
+
+ private:
+  std::shared_ptr<const TrackProfile> source_;
+  double start_m_, length_m_;
+};
+
 // Distance of each wheelset (in the model's constrained-coordinate order) ahead of the rearmost
 // one: 0, 2b, 2a, 2(a+b) for the thesis's vehicles.
 std::vector<double> calcWheelsetOffsets(const VehicleDescription& vehicle);

@@ -116,6 +116,27 @@ TEST_F(CliTest, FraClassesAreTrackInputs) {
   EXPECT_NE(bad.err.find("fra-class-1, fra-class-2"), std::string::npos) << bad.err;
 }
 
+TEST_F(CliTest, LeadInStartsTheRunAtRestOnLevelTrack) {
+  // Without a lead-in the random profile is already away from zero under the wheels at t = 0, and
+  // the primary springs start deflected; with one every wheelset starts on level track.
+  const std::string model = test::sourcePath("models/config1.urdf");
+  const std::string plain = (dir_ / "plain.csv").string(), faded = (dir_ / "faded.csv").string();
+  const std::string common = " --track fra-class-4 --speed 100 --duration 0.5 --csv ";
+  ASSERT_EQ(run("simulate " + model + common + plain).status, 0);
+  ASSERT_EQ(run("simulate " + model + common + faded + " --lead-in 50").status, 0);
+  const std::string first_plain = test::readText(plain).substr(0, 2000);
+  const std::string first_faded = test::readText(faded).substr(0, 2000);
+  // Second line: the sample at t = 0, starting with the front wheelset's height.
+  const auto first_sample = [](const std::string& text) {
+    const size_t start = text.find('\n') + 1;
+    return text.substr(start, text.find('\n', start) - start);
+  };
+  EXPECT_EQ(first_sample(first_faded).find_first_not_of("0,."), std::string::npos)
+      << first_sample(first_faded);
+  EXPECT_NE(first_sample(first_plain).find_first_not_of("0,."), std::string::npos);
+  EXPECT_EQ(run("simulate " + model + " --track fra-class-4 --lead-in 0").status, 2);
+}
+
 TEST_F(CliTest, SpectraListsEveryNamedSpectrumWithItsRms) {
   const std::string csv = (dir_ / "spectra.csv").string();
   const RunResult r = run("spectra --band 2,100 --csv " + csv);

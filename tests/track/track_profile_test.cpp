@@ -44,6 +44,34 @@ TEST(TrackProfile, SumOfSinesAddsItsComponents) {
   expectConsistentDerivatives(sines, s, 1e-8);
 }
 
+TEST(TrackProfile, FadeInIsLevelThenSmoothThenTheSource) {
+  const auto source = std::make_shared<HarmonicProfile>(4.0, 2e-3);
+  const FadeInProfile fade(source, 10.3, 8.0);  // the source is far from 0 at both ends
+  for (double s : {-5.0, 10.29, 10.3}) {
+    EXPECT_EQ(fade.calcAt(s).z_m, 0.0);
+    EXPECT_EQ(fade.calcAt(s).slope, 0.0);
+    EXPECT_EQ(fade.calcAt(s).curvature_per_m, 0.0);
+  }
+  // Half way, w = 1/2: half the source's height there.
+  EXPECT_NEAR(fade.calcAt(14.3).z_m, 0.5 * source->calcAt(14.3).z_m, 1e-16);
+  for (double s : {18.3, 18.8, 30.0}) {
+    EXPECT_EQ(fade.calcAt(s).z_m, source->calcAt(s).z_m);
+    EXPECT_EQ(fade.calcAt(s).curvature_per_m, source->calcAt(s).curvature_per_m);
+  }
+  // z, z', z'' continuous at both ends: just inside the fade they approach level track at the
+  // start and the source at the end.
+  const ProfilePoint after_start = fade.calcAt(10.3 + 1e-7);
+  const ProfilePoint end = source->calcAt(18.3 - 1e-7), before_end = fade.calcAt(18.3 - 1e-7);
+  EXPECT_NEAR(after_start.z_m, 0.0, 1e-20);
+  EXPECT_NEAR(after_start.slope, 0.0, 1e-15);
+  EXPECT_NEAR(after_start.curvature_per_m, 0.0, 1e-9);
+  EXPECT_NEAR(before_end.z_m, end.z_m, 1e-18);
+  EXPECT_NEAR(before_end.slope, end.slope, 1e-15);
+  EXPECT_NEAR(before_end.curvature_per_m, end.curvature_per_m, 1e-9);
+  for (double s : {10.8, 13.6, 18.0}) expectConsistentDerivatives(fade, s, 1e-8);
+  EXPECT_THROW(FadeInProfile(source, 0.0, 0.0), std::invalid_argument);
+}
+
 TEST(WheelsetExcitation, OffsetsAreTheWheelbases) {
   const VehicleDescription v = loadVehicle(test::sourcePath("models/config1.urdf"));
   const std::vector<double> p = calcWheelsetOffsets(v);
