@@ -66,8 +66,7 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   const VehicleDescription vehicle = loadVehicle(path, load);
   const StateSpaceModel model(vehicle);
   // One profile for every speed: a random one is synthesized once, from the seed.
-  const double fastest = *std::max_element(speeds.begin(), speeds.end());
-  const TrackInput track = makeTrackInput(args, vehicle, fastest * options.duration_s);
+  const TrackInput track = makeTrackInput(args, vehicle);
 
   // Run every speed before writing anything, so that a failure leaves no partial output. The
   // state-space discretisation does not depend on the track; the Simbody system holds it.

@@ -17,7 +17,7 @@ namespace railsim {
 int runSpectraCommand(const std::vector<std::string>& words, std::ostream& out) {
   const Arguments args(words, {"--band", "--seed", "--csv"});
   if (!args.positional().empty()) throw UsageError("spectra takes no positional argument");
-  const ProfileSynthesis synthesis = getProfileSynthesis(args, 0.0);
+  const ProfileSynthesis synthesis = getProfileSynthesis(args);
   const double shortest = synthesis.shortest_wavelength_m, longest = synthesis.longest_wavelength_m;
 
   out << "railsim spectra: S(W) = A Wc^2 / ((W^2 + Wr^2) (W^2 + Wc^2)), one-sided, m^2/(rad/m);\n"

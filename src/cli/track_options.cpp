@@ -23,26 +23,24 @@ std::pair<double, double> getBand(const Arguments& args) {
   return {band[0], band[1]};
 }
 
-ProfileSynthesis getProfileSynthesis(const Arguments& args, double needed_length_m) {
+ProfileSynthesis getProfileSynthesis(const Arguments& args) {
   const auto [shortest, longest] = getBand(args);
   ProfileSynthesis synthesis;
   synthesis.shortest_wavelength_m = shortest;
   synthesis.longest_wavelength_m = longest;
   synthesis.spacing_m = std::min(0.05, shortest / 20.0);
-  // A fixed period (10 km, or whole multiples of it for longer runs or bands) keeps the profile the
-  // same for every speed and every run with the same seed. At least 20 periods of the longest
-  // wavelength keep the discrete wave numbers' variance within a few % of the spectrum's integral
-  // (the FRA spectra carry most of it near the long cut-off).
-  const double needed = std::max(needed_length_m, 20.0 * longest);
-  synthesis.length_m = 10000.0 * std::ceil(needed / 10000.0);
+  // The period depends on the band alone (10 km, or a multiple for bands longer than 500 m), so
+  // that a seed gives the same track to every speed and every run, however long. At least 20
+  // periods of the longest wavelength keep the discrete wave numbers' variance within a few % of
+  // the spectrum's integral (the FRA spectra carry most of it near the long cut-off).
+  synthesis.length_m = 10000.0 * std::ceil(20.0 * longest / 10000.0);
   synthesis.seed = static_cast<unsigned>(args.getInt("--seed", 1, 0, 2147483647));
   return synthesis;
 }
 
 namespace {
 
-TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& vehicle,
-                            double travel_m) {
+TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& vehicle) {
   const std::string input = args.get("--track", "harmonic");
   if (input == "harmonic")
     return {std::make_shared<HarmonicProfile>(args.getPositive("--wavelength", 10.86),
@@ -66,19 +64,20 @@ TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& veh
     throw UsageError("--track expects harmonic, step, sines, " + listTrackSpectra() +
                      " or a .csv file, got \"" + input + "\"");
   }
-  // Every wheelset starts on the profile; it covers the whole run.
+  // Every wheelset starts on the profile; longer runs go round its period again.
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   const double vehicle_length = *std::max_element(offsets.begin(), offsets.end());
-  const ProfileSynthesis synthesis = getProfileSynthesis(args, vehicle_length + travel_m + 10.0);
-  return {std::make_shared<TabulatedProfile>(synthesizeTrackProfile(*spectrum, synthesis)),
+  const ProfileSynthesis synthesis = getProfileSynthesis(args);
+  return {std::make_shared<PeriodicProfile>(
+              std::make_shared<TabulatedProfile>(synthesizeTrackProfile(*spectrum, synthesis)), 0.0,
+              synthesis.length_m),
           vehicle_length + 5.0};
 }
 
 }  // namespace
 
-TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
-                          double travel_m) {
-  TrackInput track = makeProfileInput(args, vehicle, travel_m);
+TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle) {
+  TrackInput track = makeProfileInput(args, vehicle);
   // The fade starts under the front wheelset, so every wheelset starts on level track.
   if (args.has("--lead-in"))
     track.profile = std::make_shared<FadeInProfile>(track.profile, track.front_start_m,

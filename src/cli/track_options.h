@@ -20,18 +20,17 @@ struct TrackInput {
 };
 
 // Options read: --track, --wavelength, --amplitude, --height, --ramp, --seed, --band, --lead-in.
-// A random profile is synthesized once, long enough for `travel_m` of running. With --lead-in M
+// A random profile is synthesized once and repeats after its period. With --lead-in M
 // the profile is faded in over the M metres ahead of the front wheelset's start. Throws
 // UsageError.
-TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle,
-                          double travel_m);
+TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle);
 
 // --band SHORTEST,LONGEST wavelengths in m (default 1,150). Throws UsageError.
 std::pair<double, double> getBand(const Arguments& args);
 
 // The synthesis of a random profile from --band and --seed (an integer, default 1), periodic over
-// a whole number of 10 km and at least `needed_length_m` and 20 longest wavelengths long.
-ProfileSynthesis getProfileSynthesis(const Arguments& args, double needed_length_m);
+// a whole number of 10 km and at least 20 longest wavelengths: the same for every run.
+ProfileSynthesis getProfileSynthesis(const Arguments& args);
 
 // --speed as a comma-separated list of km/h (default 100), returned in m/s.
 std::vector<double> getSpeeds(const Arguments& args);

@@ -60,6 +60,19 @@ ProfilePoint StepProfile::calcAt(double s_m) const {
   return {0.5 * height_m_ * (1.0 + std::erf(x)), slope, -2.0 * x * scale * slope};
 }
 
+PeriodicProfile::PeriodicProfile(std::shared_ptr<const TrackProfile> source, double start_m,
+                                 double period_m)
+    : source_(std::move(source)), start_m_(start_m), period_m_(period_m) {
+  if (!source_ || !(period_m > 0.0))
+    throw std::invalid_argument("a periodic profile needs a profile and a period > 0");
+}
+
+ProfilePoint PeriodicProfile::calcAt(double s_m) const {
+  double offset = std::fmod(s_m - start_m_, period_m_);
+  if (offset < 0.0) offset += period_m_;
+  return source_->calcAt(start_m_ + offset);
+}
+
 FadeInProfile::FadeInProfile(std::shared_ptr<const TrackProfile> source, double start_m,
                              double length_m)
     : source_(std::move(source)), start_m_(start_m), length_m_(length_m) {

@@ -82,6 +82,20 @@ class StepProfile : public TrackProfile {
   double height_m_, ramp_length_m_, start_m_;
 };
 
+// Another profile repeated with period `period_m`: s is taken modulo the period, counted from
+// `start_m`. For profiles that are periodic already (synthesized ones), so that a run of any length
+// sees the same track, going round it again after one period.
+class PeriodicProfile : public TrackProfile {
+ public:
+  // Throws std::invalid_argument for a period that is not positive or a null source.
+  PeriodicProfile(std::shared_ptr<const TrackProfile> source, double start_m, double period_m);
+  ProfilePoint calcAt(double s_m) const override;
+
+ private:
+  std::shared_ptr<const TrackProfile> source_;
+  double start_m_, period_m_;
+};
+
 // Another profile faded in over [start, start + length] by the quintic smoothstep
 // w(x) = 10 x^3 - 15 x^4 + 6 x^5, x = (s - start) / length, whose slope and curvature vanish at
 // both ends: level track before `start`, the source after the fade, continuous z, z', z''.

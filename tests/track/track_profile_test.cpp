@@ -44,6 +44,19 @@ TEST(TrackProfile, SumOfSinesAddsItsComponents) {
   expectConsistentDerivatives(sines, s, 1e-8);
 }
 
+TEST(TrackProfile, PeriodicRepeatsItsSourceBothWays) {
+  const auto source = std::make_shared<StepProfile>(0.01, 1.0, 5.0);  // not periodic itself
+  const PeriodicProfile periodic(source, 2.0, 10.0);
+  for (double s : {2.0, 5.6, 11.9}) {
+    EXPECT_EQ(periodic.calcAt(s).z_m, source->calcAt(s).z_m) << s;  // one period from the start
+    for (double shifted : {s + 10.0, s + 1000.0, s - 10.0, s - 30.0}) {
+      EXPECT_NEAR(periodic.calcAt(shifted).z_m, source->calcAt(s).z_m, 1e-15) << shifted;
+      EXPECT_NEAR(periodic.calcAt(shifted).slope, source->calcAt(s).slope, 1e-12) << shifted;
+    }
+  }
+  EXPECT_THROW(PeriodicProfile(source, 0.0, -1.0), std::invalid_argument);
+}
+
 TEST(TrackProfile, FadeInIsLevelThenSmoothThenTheSource) {
   const auto source = std::make_shared<HarmonicProfile>(4.0, 2e-3);
   const FadeInProfile fade(source, 10.3, 8.0);  // the source is far from 0 at both ends
