@@ -26,10 +26,7 @@ int main(int argc, char** argv) {
     // The track: synthesized once (periodic over 10 km), the same for every speed.
     ProfileSynthesis synthesis;
     synthesis.seed = 7;
-    const auto random =
-        std::make_shared<PeriodicProfile>(std::make_shared<TabulatedProfile>(synthesizeTrackProfile(
-                                              findTrackSpectrum("fra-class-6"), synthesis)),
-                                          0.0, synthesis.length_m);
+    const auto random = makeRandomTrack(findTrackSpectrum("fra-class-6"), synthesis);
     const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
     const double front_start = 30.0;  // the whole vehicle is on the track at t = 0
     const auto track = std::make_shared<FadeInProfile>(random, front_start, 50.0);

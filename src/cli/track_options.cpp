@@ -68,10 +68,7 @@ TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& veh
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   const double vehicle_length = *std::max_element(offsets.begin(), offsets.end());
   const ProfileSynthesis synthesis = getProfileSynthesis(args);
-  return {std::make_shared<PeriodicProfile>(
-              std::make_shared<TabulatedProfile>(synthesizeTrackProfile(*spectrum, synthesis)), 0.0,
-              synthesis.length_m),
-          vehicle_length + 5.0};
+  return {makeRandomTrack(*spectrum, synthesis), vehicle_length + 5.0};
 }
 
 }  // namespace

@@ -63,6 +63,7 @@ class TabulatedProfile : public TrackProfile {
   TabulatedProfile(double start_m, double spacing_m, std::vector<ProfilePoint> nodes);
   ProfilePoint calcAt(double s_m) const override;
   double getStart() const { return start_m_; }
+  double getEnd() const { return start_m_ + spacing_m_ * static_cast<double>(nodes_.size() - 1); }
 
  private:
   double start_m_, spacing_m_;

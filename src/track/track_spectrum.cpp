@@ -99,4 +99,11 @@ TabulatedProfile synthesizeTrackProfile(const TrackSpectrum& spectrum, const Pro
   return TabulatedProfile(0.0, o.spacing_m, std::move(nodes));
 }
 
+std::shared_ptr<const TrackProfile> makeRandomTrack(const TrackSpectrum& spectrum,
+                                                    const ProfileSynthesis& options) {
+  auto table = std::make_shared<TabulatedProfile>(synthesizeTrackProfile(spectrum, options));
+  const double start = table->getStart(), period = table->getEnd() - start;
+  return std::make_shared<PeriodicProfile>(std::move(table), start, period);
+}
+
 }  // namespace railsim

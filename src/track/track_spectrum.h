@@ -11,6 +11,7 @@
 //     1.2107 (class 1) to 0.0339 (class 6); here A = k Av 1e-4 and Wr = 0.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,5 +56,10 @@ struct ProfileSynthesis {
 // by inverse FFT, tabulated on [0, length]. The same seed gives the same profile.
 TabulatedProfile synthesizeTrackProfile(const TrackSpectrum& spectrum,
                                         const ProfileSynthesis& options);
+
+// The synthesized profile as a track of any length: it repeats with its period, so every run on
+// it, however long, sees the same track.
+std::shared_ptr<const TrackProfile> makeRandomTrack(const TrackSpectrum& spectrum,
+                                                    const ProfileSynthesis& options);
 
 }  // namespace railsim

@@ -130,6 +130,19 @@ TEST(TrackSpectrum, VarianceInClosedFormIsTheIntegralOfThePsd) {
   EXPECT_THROW(calcTrackVariance(oreLow(), 0.0, 1.0), std::invalid_argument);
 }
 
+TEST(TrackSpectrum, RandomTrackRepeatsWithItsPeriod) {
+  ProfileSynthesis options;
+  options.length_m = 2000.0;
+  const TabulatedProfile table = synthesizeTrackProfile(oreLow(), options);
+  const std::shared_ptr<const TrackProfile> track = makeRandomTrack(oreLow(), options);
+  for (double s : {0.0, 123.45, 1999.9}) {
+    EXPECT_EQ(track->calcAt(s).z_m, table.calcAt(s).z_m);
+    EXPECT_NEAR(track->calcAt(s + 2000.0).z_m, table.calcAt(s).z_m, 1e-15);
+    EXPECT_NEAR(track->calcAt(s + 6000.0).slope, table.calcAt(s).slope, 1e-12);
+  }
+  EXPECT_GT(std::abs(track->calcAt(2500.0).z_m - table.calcAt(2500.0).z_m), 1e-9);  // not held
+}
+
 TEST(TrackSpectrum, SlopeAndCurvatureAreTheProfilesDerivatives) {
   ProfileSynthesis options;
   options.length_m = 2000.0;
