@@ -47,7 +47,7 @@ add_executable(railsim
   cli/command_validate.cpp
   cli/command_frequency.cpp
   cli/command_postprocess.cpp
-  cli/command_spectra.cpp
+  cli/command_track.cpp
   cli/track_options.cpp
 )
 target_link_libraries(railsim PRIVATE railsim_core railsim_simbody)

@@ -27,6 +27,8 @@ int runCompareCommand(const std::vector<std::string>& words, std::ostream& out);
 
 // railsim spectra [--band S,L] [--seed N] [--csv FILE]
 int runSpectraCommand(const std::vector<std::string>& words, std::ostream& out);
+// railsim profile --track T [track options] [--length M] [--spacing M] --csv FILE
+int runProfileCommand(const std::vector<std::string>& words, std::ostream& out);
 
 // railsim validate MODEL [--modes N]; 0 when every comparison holds, 1 otherwise
 int runValidateCommand(const std::vector<std::string>& words, std::ostream& out);

@@ -21,6 +21,7 @@ constexpr const char* kUsage =
     "  railsim critical MODEL [--band SHORTEST,LONGEST] [--csv FILE]\n"
     "  railsim airspring MODEL [--fmax F] [--damping-factors a,b,...] [--csv FILE]\n"
     "  railsim spectra [--band SHORTEST,LONGEST] [--seed N] [--csv FILE]\n"
+    "  railsim profile --track T [--seed N] [--band S,L] [--length M] [--spacing M] --csv FILE\n"
     "  railsim psd RUN.csv [--channels a,b] [--settle S] [--segment N] [--overlap F] [--csv F]\n"
     "  railsim compare PASSIVE.csv CONTROLLED.csv [--channels a,b] [--settle S]\n"
     "  (see README.md for every option)\n";
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     if (words[0] == "compare") return railsim::runCompareCommand(rest, std::cout);
     if (words[0] == "critical") return railsim::runCriticalCommand(rest, std::cout);
     if (words[0] == "spectra") return railsim::runSpectraCommand(rest, std::cout);
+    if (words[0] == "profile") return railsim::runProfileCommand(rest, std::cout);
     if (words[0] == "airspring") return railsim::runAirSpringCommand(rest, std::cout);
     throw railsim::UsageError("unknown command \"" + words[0] + "\"");
   } catch (const railsim::UsageError& e) {

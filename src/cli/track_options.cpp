@@ -38,25 +38,17 @@ ProfileSynthesis getProfileSynthesis(const Arguments& args) {
   return synthesis;
 }
 
-namespace {
-
-TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& vehicle) {
+std::shared_ptr<const TrackProfile> makeNamedProfile(const Arguments& args) {
   const std::string input = args.get("--track", "harmonic");
   if (input == "harmonic")
-    return {std::make_shared<HarmonicProfile>(args.getPositive("--wavelength", 10.86),
-                                              args.getPositive("--amplitude", 1e-3))};
+    return std::make_shared<HarmonicProfile>(args.getPositive("--wavelength", 10.86),
+                                             args.getPositive("--amplitude", 1e-3));
   if (input == "step")  // the ramp starts 3 m ahead of the front wheelset
-    return {std::make_shared<StepProfile>(args.getPositive("--height", 0.01),
-                                          args.getPositive("--ramp", 1.0), 3.0)};
+    return std::make_shared<StepProfile>(args.getPositive("--height", 0.01),
+                                         args.getPositive("--ramp", 1.0), 3.0);
   if (input == "sines")  // 24 sines, 55.6 m to 0.463 m (0.5-60 Hz at 100 km/h)
-    return {std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
-        100.0 / 3.6 / 0.5, 100.0 / 3.6 / 60.0, 24, args.getPositive("--amplitude", 2e-3)))};
-  if (input.size() > 4 && input.compare(input.size() - 4, 4, ".csv") == 0) {
-    // A measured profile: the front wheelset starts where the vehicle fits on it.
-    const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
-    auto profile = std::make_shared<TabulatedProfile>(loadMeasuredProfile(input));
-    return {profile, profile->getStart() + *std::max_element(offsets.begin(), offsets.end())};
-  }
+    return std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
+        100.0 / 3.6 / 0.5, 100.0 / 3.6 / 60.0, 24, args.getPositive("--amplitude", 2e-3)));
   const TrackSpectrum* spectrum = nullptr;
   try {
     spectrum = &findTrackSpectrum(input);
@@ -64,11 +56,28 @@ TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& veh
     throw UsageError("--track expects harmonic, step, sines, " + listTrackSpectra() +
                      " or a .csv file, got \"" + input + "\"");
   }
-  // Every wheelset starts on the profile; longer runs go round its period again.
+  return makeRandomTrack(*spectrum, getProfileSynthesis(args));
+}
+
+namespace {
+
+bool isCsvFile(const std::string& name) {
+  return name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0;
+}
+
+TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& vehicle) {
+  const std::string input = args.get("--track", "harmonic");
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   const double vehicle_length = *std::max_element(offsets.begin(), offsets.end());
-  const ProfileSynthesis synthesis = getProfileSynthesis(args);
-  return {makeRandomTrack(*spectrum, synthesis), vehicle_length + 5.0};
+  if (isCsvFile(input)) {
+    // A measured profile: the front wheelset starts where the vehicle fits on it.
+    auto profile = std::make_shared<TabulatedProfile>(loadMeasuredProfile(input));
+    return {profile, profile->getStart() + vehicle_length};
+  }
+  std::shared_ptr<const TrackProfile> profile = makeNamedProfile(args);
+  // A random track: every wheelset starts on it; longer runs go round its period again.
+  const bool random = input != "harmonic" && input != "step" && input != "sines";
+  return {profile, random ? vehicle_length + 5.0 : 0.0};
 }
 
 }  // namespace

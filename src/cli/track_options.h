@@ -25,6 +25,10 @@ struct TrackInput {
 // UsageError.
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle);
 
+// The profile of --track when it names one (harmonic, step, sines or a spectrum), with the options
+// above; not for a .csv file. Throws UsageError.
+std::shared_ptr<const TrackProfile> makeNamedProfile(const Arguments& args);
+
 // --band SHORTEST,LONGEST wavelengths in m (default 1,150). Throws UsageError.
 std::pair<double, double> getBand(const Arguments& args);
 

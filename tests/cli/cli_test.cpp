@@ -9,6 +9,7 @@
 #include <string>
 
 #include "support/test_paths.h"
+#include "track/measured_profile.h"
 #include "track/track_spectrum.h"
 
 namespace railsim {
@@ -135,6 +136,33 @@ TEST_F(CliTest, LeadInStartsTheRunAtRestOnLevelTrack) {
       << first_sample(first_faded);
   EXPECT_NE(first_sample(first_plain).find_first_not_of("0,."), std::string::npos);
   EXPECT_EQ(run("simulate " + model + " --track fra-class-4 --lead-in 0").status, 2);
+}
+
+TEST_F(CliTest, ProfileWritesTheTrackThatSimulateUses) {
+  // The exported random track, read back as a measured profile, is the synthesized one: heights at
+  // the nodes to the digits written, slopes to the central differences' error at the 1 m cut-off.
+  const std::string csv = (dir_ / "track.csv").string();
+  const RunResult r = run("profile --track fra-class-6 --seed 3 --length 500 --csv " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("10001 points from 0 to 500 m"), std::string::npos) << r.out;
+  const TabulatedProfile measured = loadMeasuredProfile(csv);
+  ProfileSynthesis synthesis;
+  synthesis.seed = 3;
+  synthesis.length_m = 10000.0;  // the CLI's period for the default band
+  const std::shared_ptr<const TrackProfile> track =
+      makeRandomTrack(findTrackSpectrum("fra-class-6"), synthesis);
+  double worst_z = 0.0, worst_slope = 0.0, max_slope = 0.0;
+  for (long k = 20; k < 9980; k += 7) {  // at the nodes written, away from the one-sided ends
+    const double s = 0.05 * k;
+    worst_z = std::max(worst_z, std::abs(measured.calcAt(s).z_m - track->calcAt(s).z_m));
+    worst_slope =
+        std::max(worst_slope, std::abs(measured.calcAt(s).slope - track->calcAt(s).slope));
+    max_slope = std::max(max_slope, std::abs(track->calcAt(s).slope));
+  }
+  EXPECT_LT(worst_z, 1e-15);  // 17 digits of a few mm, and s = 0.05 k rounded
+  EXPECT_LT(worst_slope, 0.02 * max_slope);
+  EXPECT_EQ(run("profile --track fra-class-6").status, 2);  // no --csv
+  EXPECT_EQ(run("profile --track bogus.csv --csv " + csv).status, 2);
 }
 
 TEST_F(CliTest, SpectraListsEveryNamedSpectrumWithItsRms) {

@@ -1,5 +1,6 @@
-// railsim spectra: the named track-irregularity spectra, their RMS over a wavelength band (closed
-// form and from a synthesized profile), and S(W) as CSV for plotting.
+// The track commands. railsim spectra: the named track-irregularity spectra, their RMS over a
+// wavelength band (closed form and from a synthesized profile), and S(W) as CSV for plotting.
+// railsim profile: a named track written as distance_m,z_m, the format --track FILE.csv reads.
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -56,6 +57,31 @@ int runSpectraCommand(const std::vector<std::string>& words, std::ostream& out) 
     writeFileAtomically(args.get("--csv"), csv.str());
     out << "\nwrote " << args.get("--csv") << "\n";
   }
+  return 0;
+}
+
+int runProfileCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words, {"--track", "--wavelength", "--amplitude", "--height", "--ramp",
+                               "--seed", "--band", "--length", "--spacing", "--csv"});
+  if (!args.positional().empty()) throw UsageError("profile takes no positional argument");
+  if (!args.has("--csv")) throw UsageError("profile needs --csv FILE");
+  const std::shared_ptr<const TrackProfile> profile = makeNamedProfile(args);
+  const double length = args.getPositive("--length", 1000.0);
+  const double spacing = args.getPositive("--spacing", 0.05);
+  const long n = std::lround(length / spacing);
+  if (n < 2 || n > 100000000) throw UsageError("--length / --spacing must give 2 to 1e8 points");
+  std::ostringstream csv;
+  csv << "distance_m,z_m\n";
+  double rms = 0.0;
+  for (long k = 0; k <= n; ++k) {
+    const double s = k * spacing, z = profile->calcAt(s).z_m;
+    csv << std::setprecision(12) << s << "," << std::setprecision(17) << z << "\n";
+    rms += z * z / (n + 1);
+  }
+  writeFileAtomically(args.get("--csv"), csv.str());
+  out << "railsim profile: " << args.get("--track", "harmonic") << ", " << n + 1
+      << " points from 0 to " << n * spacing << " m, rms " << std::setprecision(4)
+      << 1e3 * std::sqrt(rms) << " mm\nwrote " << args.get("--csv") << "\n";
   return 0;
 }
 
