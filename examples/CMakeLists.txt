@@ -19,4 +19,4 @@ target_link_libraries(random_track_study PRIVATE railsim_core)
 add_test(NAME example_random_track_study COMMAND random_track_study models/config1.urdf
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(example_random_track_study PROPERTIES
-                     PASS_REGULAR_EXPRESSION "80 .*130 .*180 .*230 ")
+                     PASS_REGULAR_EXPRESSION "80 +0\\.[0-9]+ m/s2.*230 +0\\.[0-9]+ m/s2")

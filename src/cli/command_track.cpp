@@ -69,19 +69,21 @@ int runProfileCommand(const std::vector<std::string>& words, std::ostream& out) 
   const double length = args.getPositive("--length", 1000.0);
   const double spacing = args.getPositive("--spacing", 0.05);
   const long n = std::lround(length / spacing);
-  if (n < 2 || n > 100000000) throw UsageError("--length / --spacing must give 2 to 1e8 points");
+  if (n < 1 || n >= 10000000) throw UsageError("--length / --spacing must give 2 to 1e7 points");
   std::ostringstream csv;
   csv << "distance_m,z_m\n";
   double rms = 0.0;
   for (long k = 0; k <= n; ++k) {
     const double s = k * spacing, z = profile->calcAt(s).z_m;
-    csv << std::setprecision(12) << s << "," << std::setprecision(17) << z << "\n";
+    // 15 digits keep decimal spacings short and any spacing uniform to far below the loader's
+    // 1e-6 of a spacing, even a million points in.
+    csv << std::setprecision(15) << s << "," << std::setprecision(17) << z << "\n";
     rms += z * z / (n + 1);
   }
   writeFileAtomically(args.get("--csv"), csv.str());
   out << "railsim profile: " << args.get("--track", "harmonic") << ", " << n + 1
-      << " points from 0 to " << n * spacing << " m, rms " << std::setprecision(4)
-      << 1e3 * std::sqrt(rms) << " mm\nwrote " << args.get("--csv") << "\n";
+      << " points from 0 to " << std::setprecision(12) << n * spacing << " m, rms "
+      << std::setprecision(4) << 1e3 * std::sqrt(rms) << " mm\nwrote " << args.get("--csv") << "\n";
   return 0;
 }
 

@@ -38,8 +38,19 @@ ProfileSynthesis getProfileSynthesis(const Arguments& args) {
   return synthesis;
 }
 
+namespace {
+
+bool isCsvFile(const std::string& name) {
+  return name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0;
+}
+
+}  // namespace
+
 std::shared_ptr<const TrackProfile> makeNamedProfile(const Arguments& args) {
   const std::string input = args.get("--track", "harmonic");
+  if (isCsvFile(input))
+    throw UsageError(
+        "--track names a track here (harmonic, step, sines or a spectrum), not a file");
   if (input == "harmonic")
     return std::make_shared<HarmonicProfile>(args.getPositive("--wavelength", 10.86),
                                              args.getPositive("--amplitude", 1e-3));
@@ -61,10 +72,6 @@ std::shared_ptr<const TrackProfile> makeNamedProfile(const Arguments& args) {
 
 namespace {
 
-bool isCsvFile(const std::string& name) {
-  return name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0;
-}
-
 TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& vehicle) {
   const std::string input = args.get("--track", "harmonic");
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
@@ -74,17 +81,20 @@ TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& veh
     auto profile = std::make_shared<TabulatedProfile>(loadMeasuredProfile(input));
     return {profile, profile->getStart() + vehicle_length};
   }
-  std::shared_ptr<const TrackProfile> profile = makeNamedProfile(args);
-  // A random track: every wheelset starts on it; longer runs go round its period again.
+  // A random track: the rear wheelset starts at its beginning, as on a file written by railsim
+  // profile, and longer runs go round its period again.
   const bool random = input != "harmonic" && input != "step" && input != "sines";
-  return {profile, random ? vehicle_length + 5.0 : 0.0};
+  return {makeNamedProfile(args), random ? vehicle_length : 0.0};
 }
 
 }  // namespace
 
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle) {
   TrackInput track = makeProfileInput(args, vehicle);
-  // The fade starts under the front wheelset, so every wheelset starts on level track.
+  // The fade starts under the front wheelset, so every wheelset starts on level track. The step
+  // starts level already; a fade would only stretch its ramp.
+  if (args.has("--lead-in") && args.get("--track") == "step")
+    throw UsageError("--lead-in is for tracks that start away from level; the step starts level");
   if (args.has("--lead-in"))
     track.profile = std::make_shared<FadeInProfile>(track.profile, track.front_start_m,
                                                     args.getPositive("--lead-in", 1.0));

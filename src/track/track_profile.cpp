@@ -112,9 +112,11 @@ TabulatedProfile::TabulatedProfile(double start_m, double spacing_m,
 ProfilePoint TabulatedProfile::calcAt(double s_m) const {
   const double x = (s_m - start_m_) / spacing_m_;
   const long last = static_cast<long>(nodes_.size()) - 1;
-  if (x < 0.0) return {nodes_.front().z_m, 0.0, 0.0};
-  if (x > last) return {nodes_.back().z_m, 0.0, 0.0};
-  const long k = std::min(static_cast<long>(x), last - 1);
+  // Within a rounding error of the ends (e.g. a period's end computed as spacing * n) still inside.
+  constexpr double kEdge = 1e-9;
+  if (x < -kEdge) return {nodes_.front().z_m, 0.0, 0.0};
+  if (x > last + kEdge) return {nodes_.back().z_m, 0.0, 0.0};
+  const long k = std::clamp(static_cast<long>(x), 0L, last - 1);
   const double u = x - k, h = spacing_m_;
   const ProfilePoint& a = nodes_[k];
   const ProfilePoint& b = nodes_[k + 1];

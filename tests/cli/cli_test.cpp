@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "io/time_history_csv.h"
 #include "support/test_paths.h"
 #include "track/measured_profile.h"
 #include "track/track_spectrum.h"
@@ -127,7 +128,7 @@ TEST_F(CliTest, LeadInStartsTheRunAtRestOnLevelTrack) {
   ASSERT_EQ(run("simulate " + model + common + faded + " --lead-in 50").status, 0);
   const std::string first_plain = test::readText(plain).substr(0, 2000);
   const std::string first_faded = test::readText(faded).substr(0, 2000);
-  // Second line: the sample at t = 0, starting with the front wheelset's height.
+  // Second line: the sample at t = 0, starting with the wheelsets' heights.
   const auto first_sample = [](const std::string& text) {
     const size_t start = text.find('\n') + 1;
     return text.substr(start, text.find('\n', start) - start);
@@ -136,6 +137,7 @@ TEST_F(CliTest, LeadInStartsTheRunAtRestOnLevelTrack) {
       << first_sample(first_faded);
   EXPECT_NE(first_sample(first_plain).find_first_not_of("0,."), std::string::npos);
   EXPECT_EQ(run("simulate " + model + " --track fra-class-4 --lead-in 0").status, 2);
+  EXPECT_EQ(run("simulate " + model + " --track step --lead-in 10").status, 2);
 }
 
 TEST_F(CliTest, ProfileWritesTheTrackThatSimulateUses) {
@@ -162,7 +164,32 @@ TEST_F(CliTest, ProfileWritesTheTrackThatSimulateUses) {
   EXPECT_LT(worst_z, 1e-15);  // 17 digits of a few mm, and s = 0.05 k rounded
   EXPECT_LT(worst_slope, 0.02 * max_slope);
   EXPECT_EQ(run("profile --track fra-class-6").status, 2);  // no --csv
-  EXPECT_EQ(run("profile --track bogus.csv --csv " + csv).status, 2);
+  const RunResult file = run("profile --track bogus.csv --csv " + csv);
+  EXPECT_EQ(file.status, 2);
+  EXPECT_NE(file.err.find("not a file"), std::string::npos) << file.err;
+  EXPECT_EQ(run("profile --track fra-class-6 --length 1 --spacing 1e-9 --csv " + csv).status, 2);
+
+  // Fed back as a measured profile, the file gives the named run again: the vehicle starts at
+  // the same place, and only the file's finite-difference slopes differ from the exact ones.
+  const std::string model = test::sourcePath("models/config1.urdf");
+  const std::string named = (dir_ / "named.csv").string(), from_file = (dir_ / "file.csv").string();
+  ASSERT_EQ(
+      run("simulate " + model + " --track fra-class-6 --seed 3 --duration 2 --csv " + named).status,
+      0);
+  ASSERT_EQ(
+      run("simulate " + model + " --track " + csv + " --duration 2 --csv " + from_file).status, 0);
+  const TimeHistory a = readTimeHistoryCsv(named), b = readTimeHistoryCsv(from_file);
+  ASSERT_EQ(a.names, b.names);
+  for (const char* channel : {"wheelset_11.z", "carbody.z", "carbody.z.acc", "bogie_1.z.acc"}) {
+    const std::vector<double>& x = a.columns[a.findChannel(channel)];
+    const std::vector<double>& y = b.columns[b.findChannel(channel)];
+    double peak = 0.0, worst = 0.0;
+    for (size_t k = 0; k < x.size(); ++k) {
+      peak = std::max(peak, std::abs(x[k]));
+      worst = std::max(worst, std::abs(x[k] - y[k]));
+    }
+    EXPECT_LT(worst, 1e-3 * peak) << channel;
+  }
 }
 
 TEST_F(CliTest, SpectraListsEveryNamedSpectrumWithItsRms) {
