@@ -45,10 +45,8 @@ int main(int argc, char** argv) {
       WelchOptions welch;
       welch.segment_length = 4096;
       const Spectrum psd = calcWelchPsd(tail, 1.0 / options.output_interval_s, welch);
-      size_t peak = 1;
-      for (size_t k = 1; k < psd.psd.size(); ++k)
-        if (psd.psd[k] > psd.psd[peak]) peak = k;
-      std::printf("%10.0f %18.4f m/s2 %18.3f\n", speed_km_h, calcRms(tail), psd.frequency_Hz[peak]);
+      std::printf("%10.0f %18.4f m/s2 %18.3f\n", speed_km_h, calcRms(tail),
+                  psd.frequency_Hz[findPsdPeak(psd)]);
     }
   } catch (const ModelError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -77,6 +77,12 @@ Spectrum calcWelchPsd(const std::vector<double>& signal, double sample_rate_Hz,
   return result;
 }
 
+size_t findPsdPeak(const Spectrum& spectrum) {
+  if (spectrum.psd.size() < 2) return 0;
+  // The first of equal maxima, as a scan keeping the strictly larger would give.
+  return std::max_element(spectrum.psd.begin() + 1, spectrum.psd.end()) - spectrum.psd.begin();
+}
+
 double calcRms(const std::vector<double>& signal, size_t first) {
   if (first >= signal.size()) throw std::invalid_argument("RMS of an empty range");
   double sum = 0.0;

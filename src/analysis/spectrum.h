@@ -28,6 +28,9 @@ struct Spectrum {
 Spectrum calcWelchPsd(const std::vector<double>& signal, double sample_rate_Hz,
                       const WelchOptions& options = {});
 
+// Index of the largest PSD value above 0 Hz (the mean is not a peak); 0 for a spectrum of one bin.
+size_t findPsdPeak(const Spectrum& spectrum);
+
 // Root mean square of signal[first..].
 double calcRms(const std::vector<double>& signal, size_t first = 0);
 

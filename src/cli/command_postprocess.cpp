@@ -78,9 +78,7 @@ int runPsdCommand(const std::vector<std::string>& words, std::ostream& out) {
     const std::vector<double> x(history.columns[c].begin() + first, history.columns[c].end());
     spectra.push_back(calcWelchPsd(x, rate, welch));
     const Spectrum& s = spectra.back();
-    size_t peak = 1;
-    for (size_t k = 1; k < s.psd.size(); ++k)
-      if (s.psd[k] > s.psd[peak]) peak = k;
+    const size_t peak = findPsdPeak(s);
     out << std::left << std::setw(30) << history.names[c] << std::right << std::setw(16)
         << std::setprecision(6) << calcRms(x) << std::setw(16) << s.frequency_Hz[peak] << "\n";
   }

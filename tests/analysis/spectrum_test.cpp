@@ -41,9 +41,7 @@ TEST(WelchPsd, SineGivesItsRmsAndAPeakHoldingItsPower) {
   for (size_t k = 0; k < x.size(); ++k) x[k] = amplitude * std::sin(2 * M_PI * f0 * k / kRate_Hz);
   EXPECT_NEAR(calcRms(x), amplitude / std::sqrt(2.0), 1e-6 * amplitude);
   const Spectrum s = calcWelchPsd(x, kRate_Hz);
-  size_t peak = 0;
-  for (size_t k = 1; k < s.psd.size(); ++k)
-    if (s.psd[k] > s.psd[peak]) peak = k;
+  const size_t peak = findPsdPeak(s);
   EXPECT_DOUBLE_EQ(s.frequency_Hz[peak], f0);
   // The Hann window spreads the line over three bins; together they hold A^2 / 2.
   const double df = s.frequency_Hz[1];
