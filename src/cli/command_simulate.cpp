@@ -49,7 +49,8 @@ void printSummary(const TimeHistory& history, std::ostream& out) {
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out) {
   std::set<std::string> known = {"--engine",   "--duration", "--dt",
                                  "--accuracy", "--modes",    "--csv"};
-  known.insert(std::begin(kTrackOptions), std::end(kTrackOptions));
+  known.insert(std::begin(kNamedTrackOptions), std::end(kNamedTrackOptions));
+  known.insert(std::begin(kRunTrackOptions), std::end(kRunTrackOptions));
   const Arguments args(words, known);
   if (args.positional().size() != 1) throw UsageError("simulate expects one MODEL file");
   const std::string engine = args.get("--engine", "statespace");

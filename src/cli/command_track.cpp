@@ -3,7 +3,9 @@
 // railsim profile: a named track written as distance_m,z_m, the format --track FILE.csv reads.
 #include <cmath>
 #include <iomanip>
+#include <iterator>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 #include "analysis/spectrum.h"
@@ -61,8 +63,9 @@ int runSpectraCommand(const std::vector<std::string>& words, std::ostream& out) 
 }
 
 int runProfileCommand(const std::vector<std::string>& words, std::ostream& out) {
-  const Arguments args(words, {"--track", "--wavelength", "--amplitude", "--height", "--ramp",
-                               "--seed", "--band", "--length", "--spacing", "--csv"});
+  std::set<std::string> known = {"--length", "--spacing", "--csv"};
+  known.insert(std::begin(kNamedTrackOptions), std::end(kNamedTrackOptions));
+  const Arguments args(words, known);
   if (!args.positional().empty()) throw UsageError("profile takes no positional argument");
   if (!args.has("--csv")) throw UsageError("profile needs --csv FILE");
   const std::shared_ptr<const TrackProfile> profile = makeNamedProfile(args);

@@ -83,7 +83,9 @@ TrackInput makeProfileInput(const Arguments& args, const VehicleDescription& veh
   }
   // A random track: the rear wheelset starts at its beginning, as on a file written by railsim
   // profile, and longer runs go round its period again.
-  const bool random = input != "harmonic" && input != "step" && input != "sines";
+  const std::vector<TrackSpectrum>& spectra = getTrackSpectra();
+  const bool random = std::any_of(spectra.begin(), spectra.end(),
+                                  [&](const TrackSpectrum& s) { return s.name == input; });
   return {makeNamedProfile(args), random ? vehicle_length : 0.0};
 }
 

@@ -39,9 +39,10 @@ ProfileSynthesis getProfileSynthesis(const Arguments& args);
 // --speed as a comma-separated list of km/h (default 100), returned in m/s.
 std::vector<double> getSpeeds(const Arguments& args);
 
-// The option names read above, for Arguments' list of known options.
-inline const char* const kTrackOptions[] = {"--track",     "--speed",  "--wavelength",
-                                            "--amplitude", "--height", "--ramp",
-                                            "--seed",      "--band",   "--lead-in"};
+// The option names read above, for Arguments' list of known options: those of a named track
+// (makeNamedProfile), and those of a run on it (makeTrackInput, getSpeeds).
+inline const char* const kNamedTrackOptions[] = {
+    "--track", "--wavelength", "--amplitude", "--height", "--ramp", "--seed", "--band"};
+inline const char* const kRunTrackOptions[] = {"--speed", "--lead-in"};
 
 }  // namespace railsim
