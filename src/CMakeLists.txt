@@ -10,9 +10,11 @@ add_library(railsim_core STATIC
   track/track_profile.cpp
   track/track_spectrum.cpp
   track/measured_profile.cpp
+  track/track_input.cpp
   run/vehicle_layout.cpp
   run/time_history.cpp
   run/controller_plugin.cpp
+  run/control_request.cpp
   run/sampled_control.cpp
   statespace/state_space_model.cpp
   statespace/discretisation.cpp
@@ -53,19 +55,32 @@ target_link_libraries(railsim_simbody PUBLIC railsim_core ${Simbody_LIBRARIES})
 add_library(railsim_engines STATIC engines/make_engine.cpp)
 target_link_libraries(railsim_engines PUBLIC railsim_simbody)
 
+# Studies (thesis chapter 5): study files, the runner over worker threads, the tables.
+add_library(railsim_study STATIC
+  study/study_file.cpp
+  study/study_results.cpp
+  study/study_runner.cpp
+  study/study_tables.cpp
+  study/study_calibration.cpp
+)
+target_link_libraries(railsim_study PUBLIC railsim_engines tomlplusplus::tomlplusplus
+                      Threads::Threads)
+
 add_executable(railsim
   cli/main.cpp
   cli/arguments.cpp
   cli/command_modes.cpp
   cli/command_simulate.cpp
   cli/command_validate.cpp
+  cli/command_study.cpp
+  cli/command_calibrate.cpp
   cli/command_frequency.cpp
   cli/command_postprocess.cpp
   cli/command_track.cpp
   cli/track_options.cpp
   cli/run_options.cpp
 )
-target_link_libraries(railsim PRIVATE railsim_engines)
+target_link_libraries(railsim PRIVATE railsim_study)
 # `--controller NAME` loads build/plugins/librailsim_NAME.so: build them with the command.
 add_dependencies(railsim railsim_plugins)
 # The command lands at build/railsim, where the README's commands call it.

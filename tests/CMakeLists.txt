@@ -23,9 +23,14 @@ add_executable(railsim_tests
   statespace/controlled_simulator_test.cpp
   run/controlled_engines_test.cpp
   run/sampled_control_test.cpp
+  run/element_damper_force_test.cpp
   simbody/semi_active_damper_test.cpp
+  io/time_history_csv_test.cpp
+  study/study_file_test.cpp
+  study/study_runner_test.cpp
+  cli/cli_study_test.cpp
 )
-target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody railsim_engines
+target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody railsim_engines railsim_study
                       GTest::gtest_main ${CMAKE_DL_LIBS})
 target_include_directories(railsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(railsim_tests PRIVATE

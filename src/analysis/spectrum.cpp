@@ -6,17 +6,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "track/fftw_planner.h"
+
 namespace railsim {
 namespace {
 
 // FFTW's buffers and plan, released together.
 class RealFft {
  public:
-  explicit RealFft(size_t n)
-      : in_(fftw_alloc_real(n)),
-        out_(fftw_alloc_complex(n / 2 + 1)),
-        plan_(fftw_plan_dft_r2c_1d(static_cast<int>(n), in_, out_, FFTW_ESTIMATE)) {}
+  explicit RealFft(size_t n) : in_(fftw_alloc_real(n)), out_(fftw_alloc_complex(n / 2 + 1)) {
+    const std::lock_guard<std::mutex> lock(getFftwPlannerMutex());
+    plan_ = fftw_plan_dft_r2c_1d(static_cast<int>(n), in_, out_, FFTW_ESTIMATE);
+  }
   ~RealFft() {
+    const std::lock_guard<std::mutex> lock(getFftwPlannerMutex());
     fftw_destroy_plan(plan_);
     fftw_free(in_);
     fftw_free(out_);

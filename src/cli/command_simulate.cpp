@@ -8,7 +8,7 @@
 #include "cli/commands.h"
 #include "cli/run_options.h"
 #include "cli/track_options.h"
-#include "io/atomic_file.h"
+#include "io/time_history_csv.h"
 #include "model/model_error.h"
 #include "model/model_loader.h"
 #include "run/engine.h"
@@ -101,7 +101,7 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   if (args.has("--csv"))
     for (size_t i = 0; i < speeds.size(); ++i) {
       const std::string csv = csvPathForSpeed(args.get("--csv"), speeds[i], speeds.size() > 1);
-      writeFileAtomically(csv, formatTimeHistoryCsv(histories[i]));
+      writeTimeHistoryCsv(csv, histories[i]);
       out << "wrote " << csv << "\n";
     }
   return 0;

@@ -30,6 +30,12 @@ int runSpectraCommand(const std::vector<std::string>& words, std::ostream& out);
 // railsim profile --track T [track options] [--length M] [--spacing M] --csv FILE
 int runProfileCommand(const std::vector<std::string>& words, std::ostream& out);
 
+// railsim study STUDY_FILE [--engine E] [--jobs N] [--out DIR]
+int runStudyCommand(const std::vector<std::string>& words, std::ostream& out);
+
+// railsim calibrate track FIT.toml | calibrate kpc STUDY.toml --run LABEL --ratio R [--jobs N]
+int runCalibrateCommand(const std::vector<std::string>& words, std::ostream& out);
+
 // railsim validate MODEL [--modes N]; 0 when every comparison holds, 1 otherwise
 int runValidateCommand(const std::vector<std::string>& words, std::ostream& out);
 

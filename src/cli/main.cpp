@@ -19,6 +19,10 @@ constexpr const char* kUsage =
     "      bending modes (1-10); --csv FILE also writes the table as CSV\n"
     "  railsim simulate MODEL [--engine E] [--track T] [--speed KMH,...] [--duration S] [--csv F]\n"
     "      [--controller passive|NAME|PATH.so] [--kpc K] [--sample-time S] [--param NAME=VALUE]\n"
+    "  railsim study STUDY_FILE [--engine statespace|simbody] [--jobs N] [--out DIR]\n"
+    "      the thesis's chapter-5 study from a study file: tables on stdout, CSVs in DIR\n"
+    "  railsim calibrate track FIT.toml | kpc STUDY.toml --run LABEL --ratio R [--jobs N]\n"
+    "      fit the track's level to the thesis's passive rows, or K_PC to a force ratio\n"
     "  railsim validate MODEL [--modes N] [--controller NAME|PATH.so ...]\n"
     "  railsim frf MODEL (--speed KMH | --wavelength M) [--fmin F] [--fmax F] [--csv FILE]\n"
     "  railsim critical MODEL [--band SHORTEST,LONGEST] [--csv FILE]\n"
@@ -41,6 +45,8 @@ int main(int argc, char** argv) {
   try {
     if (words[0] == "modes") return railsim::runModesCommand(rest, std::cout);
     if (words[0] == "simulate") return railsim::runSimulateCommand(rest, std::cout);
+    if (words[0] == "study") return railsim::runStudyCommand(rest, std::cout);
+    if (words[0] == "calibrate") return railsim::runCalibrateCommand(rest, std::cout);
     if (words[0] == "validate") return railsim::runValidateCommand(rest, std::cout);
     if (words[0] == "frf") return railsim::runFrfCommand(rest, std::cout);
     if (words[0] == "psd") return railsim::runPsdCommand(rest, std::cout);

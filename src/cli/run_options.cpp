@@ -7,13 +7,6 @@
 #include <sstream>
 
 namespace railsim {
-std::string formatNumber(double value) {
-  std::ostringstream text;
-  text.precision(10);
-  text << value;
-  return text.str();
-}
-
 namespace {
 
 // NAME=VALUE pairs from every --param, each possibly a comma-separated list.
@@ -57,38 +50,15 @@ std::optional<ControlOptions> getControlOptions(const Arguments& args) {
     return std::nullopt;
   }
   if (name.empty()) throw UsageError("--controller expects passive, a plugin name or a path");
-  ControlOptions control;
-  control.kpc = args.getPositive("--kpc", control.kpc);
-  control.sample_time_s = args.getPositive("--sample-time", control.sample_time_s);
-  // The thesis's 100 Hz, or 0.4 times the sample rate for samples slower than 4 ms.
-  control.acceleration_filter_Hz = args.getPositive(
-      "--accel-filter", std::min(control.acceleration_filter_Hz, 0.4 / control.sample_time_s));
-  control.time_constant_s = args.has("--tau") ? args.getPositive("--tau", 1.0) : 0.0;
-  const std::map<std::string, double> given = getParameters(args);
-  control.plugin = ControllerPlugin::load(name, findDefaultPluginDirectory());
-  control.parameters = control.plugin->resolveParameters(given);
-  return control;
-}
-
-std::vector<std::string> describeControl(const ControlOptions& control,
-                                         const VehicleDescription& vehicle) {
-  std::vector<std::string> lines = {
-      "controller=" + control.plugin->getName(),
-      "controller_file=" + control.plugin->getPath(),
-      "kpc=" + formatNumber(control.kpc),
-      "sample_time_s=" + formatNumber(control.sample_time_s),
-      "acceleration_filter_Hz=" + formatNumber(control.acceleration_filter_Hz),
-  };
-  for (const SemiActiveDamper& d : vehicle.semi_active_dampers) {
-    const DamperCurve& c = vehicle.damper_curves[d.curve];
-    lines.push_back(
-        "damper." + d.name + "=element " + vehicle.elements[d.element].name + ", curve " + c.name +
-        ", time_constant_s " +
-        formatNumber(control.time_constant_s > 0.0 ? control.time_constant_s : c.time_constant_s));
-  }
-  for (const ControllerParameter& p : control.parameters)
-    lines.push_back("param." + p.name + "=" + formatNumber(p.value));
-  return lines;
+  ControlRequest request;
+  request.controller = name;
+  request.kpc = args.getPositive("--kpc", request.kpc);
+  request.sample_time_s = args.getPositive("--sample-time", request.sample_time_s);
+  if (args.has("--accel-filter"))
+    request.acceleration_filter_Hz = args.getPositive("--accel-filter", 1.0);
+  if (args.has("--tau")) request.time_constant_s = args.getPositive("--tau", 1.0);
+  request.parameters = getParameters(args);
+  return makeControlOptions(request);
 }
 
 }  // namespace railsim

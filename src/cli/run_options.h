@@ -13,6 +13,7 @@
 
 #include "cli/arguments.h"
 #include "model/vehicle_description.h"
+#include "run/control_request.h"
 #include "run/engine.h"
 #include "run/simulation_options.h"
 
@@ -27,12 +28,5 @@ inline constexpr const char* kControlOptions[] = {"--controller", "--kpc", "--sa
 // Nothing for a passive run. Throws UsageError for a malformed option and ControllerSetupError
 // for a plugin that cannot be loaded or a parameter it does not have.
 std::optional<ControlOptions> getControlOptions(const Arguments& args);
-
-// A number with 10 significant digits, for the notes and messages.
-std::string formatNumber(double value);
-
-// "key=value" lines that record a controlled run's settings with its results.
-std::vector<std::string> describeControl(const ControlOptions& control,
-                                         const VehicleDescription& vehicle);
 
 }  // namespace railsim

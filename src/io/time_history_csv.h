@@ -1,12 +1,28 @@
-// Reads a time history back from the CSV that formatTimeHistoryCsv writes (a header of channel
-// names starting with time_s, then one line of numbers per sample).
+// A time history as CSV: the notes as "# " lines, a header of channel names starting with time_s,
+// then one line of numbers per sample, each as an ostream with precision(10) writes it (printf's
+// "%.10g"). One formatter writes files, formats strings (formatTimeHistoryCsv in
+// run/time_history.h) and is what the reader reads.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "run/time_history.h"
 
 namespace railsim {
+
+// Streams the CSV of `columns` (indices into history.names; empty for all) to `path` through a
+// fixed buffer. Column 0, time_s, comes first whether listed or not; the others in the order
+// given. The file appears whole or not at all: it is written beside `path` and renamed over it.
+// Throws std::runtime_error "<path>: cannot write: <reason>" if the file cannot be written or a
+// value to write is not finite (checked before anything is created), std::out_of_range for a
+// column that does not exist and std::logic_error for a column shorter or longer than time_s.
+void writeTimeHistoryCsv(const std::string& path, const TimeHistory& history,
+                         const std::vector<size_t>& columns = {});
+
+// The same text as a string; non-finite values are written as "nan", "inf", "-inf".
+std::string formatTimeHistoryCsvText(const TimeHistory& history,
+                                     const std::vector<size_t>& columns = {});
 
 // Throws ModelError "<file>:<line>: ..." for a missing file, a header without time_s first, a line
 // with the wrong number of fields or a field that is not a number, or fewer than two samples.

@@ -1,7 +1,8 @@
 #include "run/time_history.h"
 
-#include <sstream>
 #include <stdexcept>
+
+#include "io/time_history_csv.h"
 
 namespace railsim {
 
@@ -18,18 +19,9 @@ void TimeHistory::appendSample(const std::vector<double>& values) {
   for (size_t c = 0; c < values.size(); ++c) columns[c].push_back(values[c]);
 }
 
+// The text is io's, so that strings and files are formatted by the same code.
 std::string formatTimeHistoryCsv(const TimeHistory& history) {
-  std::ostringstream csv;
-  csv.precision(10);
-  for (const std::string& note : history.notes) csv << "# " << note << "\n";
-  for (size_t c = 0; c < history.names.size(); ++c) csv << (c ? "," : "") << history.names[c];
-  csv << "\n";
-  for (size_t k = 0; k < history.getNumSamples(); ++k) {
-    for (size_t c = 0; c < history.columns.size(); ++c)
-      csv << (c ? "," : "") << history.columns[c][k];
-    csv << "\n";
-  }
-  return csv.str();
+  return formatTimeHistoryCsvText(history);
 }
 
 }  // namespace railsim

@@ -102,6 +102,16 @@ void VehicleLayout::buildChannels() {
   }
   for (size_t e = 0; e < vehicle_.elements.size(); ++e)
     add(vehicle_.elements[e].name + ".force", "N", ChannelKind::kElementForce, static_cast<int>(e));
+  // The passive damper's own force, to compare with a semi-active damper's u_F (thesis ch. 5).
+  // Not for a Nishimura air spring: its damper is in series with the upper spring k_U, so the
+  // element's force has no viscous part of its own.
+  for (size_t e = 0; e < vehicle_.elements.size(); ++e) {
+    const SuspensionElement& element = vehicle_.elements[e];
+    if (element.kind == ElementKind::kSpringDamper && element.damping_N_s_per_m > 0.0 &&
+        damper_of_element_[e] < 0)
+      add(element.name + ".damper_force", "N", ChannelKind::kElementDamperForce,
+          static_cast<int>(e));
+  }
   for (size_t d = 0; d < dampers_.size(); ++d) {
     const std::string& name = vehicle_.semi_active_dampers[dampers_[d]].name;
     const int i = static_cast<int>(d);

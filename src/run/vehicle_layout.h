@@ -46,6 +46,7 @@ enum class ChannelKind {
   kSupportPosition,         // support point `index`, m
   kSupportAcceleration,     // m/s^2
   kElementForce,            // element `index`'s total force on its upper end, N (up)
+  kElementDamperForce,      // its viscous part -c dL', N (up): spring-dampers keeping c > 0
   kDamperRequiredForce,     // semi-active damper `index` (of the run): u_R, N, held per sample
   kDamperRequiredCurrent,   // I_R, held per sample, 1
   kDamperCurrent,           // I, 1
@@ -96,7 +97,9 @@ class VehicleLayout {
 
   // time_s; each wheelset's input "<wheelset>.z"; each free coordinate and its acceleration
   // "<coord>.acc"; each support point "<element>.<upper|lower>.z" and ".acc"; each element's
-  // force "<element>.force"; per semi-active damper "<damper>.u_R", ".I_R", ".I", ".u_F", ".rate".
+  // force "<element>.force"; each spring-damper's passive damper force "<element>.damper_force"
+  // (c > 0, not replaced by a semi-active damper); per semi-active damper "<damper>.u_R", ".I_R",
+  // ".I", ".u_F", ".rate".
   const std::vector<Channel>& getChannels() const { return channels_; }
   std::vector<std::string> getChannelNames() const;
 

@@ -48,6 +48,10 @@ class Recorder {
           if (damper >= 0) value += vehicle_.getDamper(damper).getOutput(state).upper_force_N;
           break;
         }
+        case ChannelKind::kElementDamperForce:  // -c dL' of its -k dL - c dL' (it kept its c)
+          value = -layout.getVehicle().elements[i].damping_N_s_per_m *
+                  vehicle_.getElement(i).getOutput(state).elongation_rate_m_s;
+          break;
         case ChannelKind::kDamperRequiredForce:
           value = vehicle_.getDamper(i).getRequiredForce(state);
           break;

@@ -65,6 +65,9 @@ Eigen::MatrixXd calcOutputMap(const StateSpaceModel& model, double step_s) {
         }
         break;
       }
+      case ChannelKind::kElementDamperForce:  // the -c dL' of kElementForce alone
+        map.row(row) = -vehicle.elements[i].damping_N_s_per_m * lambda.row(i) * xdot;
+        break;
       case ChannelKind::kDamperForce:
         map(row, uf + i) = 1.0;
         break;

@@ -1,5 +1,7 @@
 #include "track/track_spectrum.h"
 
+#include "track/fftw_planner.h"
+
 #include <fftw3.h>
 
 #include <cmath>
@@ -8,6 +10,11 @@
 #include <stdexcept>
 
 namespace railsim {
+
+std::mutex& getFftwPlannerMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
 
 const std::vector<TrackSpectrum>& getTrackSpectra() {
   static const std::vector<TrackSpectrum> spectra = [] {
@@ -84,11 +91,18 @@ TabulatedProfile synthesizeTrackProfile(const TrackSpectrum& spectrum, const Pro
   std::vector<std::vector<double>> values;
   for (std::vector<std::complex<double>>* spectrum_half : {&z, &dz, &ddz}) {
     std::vector<double> out(n);
-    fftw_plan plan = fftw_plan_dft_c2r_1d(
-        static_cast<int>(n), reinterpret_cast<fftw_complex*>(spectrum_half->data()), out.data(),
-        FFTW_ESTIMATE);  // may overwrite its input: each half is used once
+    fftw_plan plan;
+    {
+      const std::lock_guard<std::mutex> lock(getFftwPlannerMutex());
+      plan = fftw_plan_dft_c2r_1d(static_cast<int>(n),
+                                  reinterpret_cast<fftw_complex*>(spectrum_half->data()),
+                                  out.data(), FFTW_ESTIMATE);  // may overwrite its input: used once
+    }
     fftw_execute(plan);
-    fftw_destroy_plan(plan);
+    {
+      const std::lock_guard<std::mutex> lock(getFftwPlannerMutex());
+      fftw_destroy_plan(plan);
+    }
     values.push_back(std::move(out));
   }
   std::vector<ProfilePoint> nodes(n + 1);

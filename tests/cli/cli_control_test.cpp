@@ -103,6 +103,9 @@ TEST_F(CliControlTest, SkyHookWritesTheDamperChannelsAndItsSettingsOnBothEngines
     EXPECT_NE(std::find(history.notes.begin(), history.notes.end(), "controller=skyhook"),
               history.notes.end());
     ASSERT_GE(history.findChannel("carbody.z"), 0);  // today's channels are still there
+    // The replaced primary dampers have no passive damper force; the secondaries keep theirs.
+    EXPECT_LT(history.findChannel("primary_11.damper_force"), 0) << engine;
+    EXPECT_GE(history.findChannel("secondary_1.damper_force"), 0) << engine;
     for (const char* damper : kDampers) {
       for (const char* channel : kDamperChannels)
         EXPECT_GE(history.findChannel(std::string(damper) + channel), 0)
@@ -130,7 +133,7 @@ TEST_F(CliControlTest, SkyHookWritesTheDamperChannelsAndItsSettingsOnBothEngines
   }
 }
 
-TEST_F(CliControlTest, PassiveIsTheDefaultAndHasTodaysChannelsOnly) {
+TEST_F(CliControlTest, PassiveIsTheDefaultAndHasNoSemiActiveDamperChannels) {
   const std::string explicit_csv = (dir_ / "passive.csv").string();
   ASSERT_EQ(simulate("").status, 0);
   const RunResult r = run("simulate " + model_ +
@@ -142,8 +145,11 @@ TEST_F(CliControlTest, PassiveIsTheDefaultAndHasTodaysChannelsOnly) {
   EXPECT_EQ(text, test::readText(explicit_csv));
   EXPECT_EQ(text.rfind("time_s,wheelset_11.z,", 0), 0u);  // no notes
   const std::string header = text.substr(0, text.find('\n'));
-  EXPECT_EQ(header.find("damper_"), std::string::npos) << header;
+  for (const char* damper : kDampers) EXPECT_EQ(header.find(damper), std::string::npos) << header;
   EXPECT_NE(header.find("primary_11.force"), std::string::npos) << header;
+  // The passive damper's own force instead, after the element forces.
+  EXPECT_NE(header.find(",secondary_2.force,primary_11.damper_force,"), std::string::npos)
+      << header;
   EXPECT_EQ(r.out.find("controller="), std::string::npos) << r.out;
 }
 

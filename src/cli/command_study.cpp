@@ -1,0 +1,162 @@
+// railsim study STUDY_FILE [--engine E] [--jobs N] [--out DIR]: the thesis's chapter-5 study
+// from one file (study/study_file.h), its tables on stdout and its CSVs in DIR.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <thread>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/run_options.h"
+#include "io/atomic_file.h"
+#include "model/model_error.h"
+#include "model/model_loader.h"
+#include "study/study_file.h"
+#include "study/study_runner.h"
+#include "study/study_tables.h"
+
+namespace railsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The controls of every run, loaded before anything runs; a plugin or parameter the run cannot
+// have names the study file's line.
+std::vector<std::optional<ControlOptions>> resolveControls(const StudyDescription& study) {
+  std::vector<std::optional<ControlOptions>> controls;
+  for (const StudyRun& run : study.runs) {
+    if (!run.control) {
+      controls.emplace_back();
+      continue;
+    }
+    try {
+      controls.push_back(makeControlOptions(*run.control));
+    } catch (const ControllerSetupError& e) {
+      throw ControllerSetupError(study.path + ":" + std::to_string(run.line) + ": run \"" +
+                                 run.label + "\": " + e.what());
+    }
+  }
+  return controls;
+}
+
+// A directory for this run's files inside `out`, removed with whatever is left in it unless
+// commit() moved its files into `out`.
+class StagingDirectory {
+ public:
+  StagingDirectory(const fs::path& out, std::vector<fs::path> inputs)
+      : out_(out), inputs_(std::move(inputs)) {
+    std::error_code error;
+    if (fs::exists(out_) && !fs::is_directory(out_))
+      throw UsageError("--out " + out_.string() + " exists and is not a directory");
+    created_ = !fs::exists(out_);
+    fs::create_directories(out_, error);
+    if (error) throw UsageError("--out " + out_.string() + ": " + error.message());
+    path_ = out_ / (".railsim-study." + std::to_string(::getpid()));
+    fs::create_directory(path_, error);
+    if (error) throw UsageError("--out " + out_.string() + ": " + error.message());
+  }
+  ~StagingDirectory() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+    if (created_ && !committed_) fs::remove(out_, ignored);  // only if empty
+  }
+  const fs::path& getPath() const { return path_; }
+
+  // Moves every staged file into `out`, refusing any that would replace an input of the study.
+  std::vector<fs::path> commit() {
+    std::vector<fs::path> files;
+    for (const fs::directory_entry& entry : fs::directory_iterator(path_))
+      files.push_back(entry.path().filename());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& name : files) {
+      const fs::path target = out_ / name;
+      std::error_code error;
+      for (const fs::path& input : inputs_)
+        if (fs::exists(target) && fs::equivalent(target, input, error))
+          throw UsageError("--out " + out_.string() + ": would replace the input " +
+                           input.string() + "; choose another directory");
+      if (fs::exists(target) && !fs::is_regular_file(fs::symlink_status(target)))
+        throw UsageError("--out " + out_.string() + ": " + name.string() +
+                         " exists and is not a regular file");
+    }
+    for (const fs::path& name : files) fs::rename(path_ / name, out_ / name);
+    committed_ = true;
+    return files;
+  }
+
+ private:
+  fs::path out_, path_;
+  std::vector<fs::path> inputs_;
+  bool created_ = false, committed_ = false;
+};
+
+// "[#########-----------]  9/16 runs, 12 s left" on one terminal line.
+void showProgress(int done, int total, double elapsed_s) {
+  constexpr int kWidth = 30;
+  const int filled = kWidth * done / total;
+  const double left = done > 0 ? elapsed_s * (total - done) / done : 0.0;
+  std::fprintf(stderr, "\r[%s%s] %d/%d runs, %.0f s left ", std::string(filled, '#').c_str(),
+               std::string(kWidth - filled, '-').c_str(), done, total, left);
+  if (done == total) std::fprintf(stderr, "\r%*s\r", kWidth + 40, "");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int runStudyCommand(const std::vector<std::string>& words, std::ostream& out) {
+  const Arguments args(words, {"--engine", "--jobs", "--out"});
+  if (args.positional().size() != 1) throw UsageError("study expects one STUDY_FILE");
+  StudyDescription study = loadStudy(args.positional()[0]);
+  if (args.has("--engine")) study.engine = getEngine(args);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  StudyRunOptions options;
+  options.jobs = args.getInt("--jobs", cores, 1, 1024);
+
+  LoadOptions load;
+  load.bending_modes = study.bending_modes;
+  const VehicleDescription vehicle = loadVehicle(study.vehicle_path, load);
+  const std::vector<std::optional<ControlOptions>> controls = resolveControls(study);
+
+  const fs::path out_dir = args.get("--out", fs::path(study.path).stem().string() + "_results");
+  std::vector<fs::path> inputs = {study.path, study.vehicle_path};
+  if (isMeasuredTrack(study.track.track)) inputs.emplace_back(study.track.track);
+  StagingDirectory staging(out_dir, inputs);
+  if (study.histories != HistoryOutput::kNone) options.history_dir = staging.getPath().string();
+  if (::isatty(STDERR_FILENO)) {
+    const auto start = std::chrono::steady_clock::now();
+    options.progress = [start](int done, int total) {
+      showProgress(done, total,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    };
+  }
+
+  const StudyResults results = runStudy(study, vehicle, controls, options);
+  const auto write_start = std::chrono::steady_clock::now();
+  const std::string tables = formatStudyTables(results);
+  writeFileAtomically((staging.getPath() / "tables.txt").string(), tables);
+  for (const auto& [name, contents] : formatStudyCsvFiles(results))
+    writeFileAtomically((staging.getPath() / name).string(), contents);
+  const std::vector<fs::path> files = staging.commit();
+  const double tables_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+
+  double simulation_s = 0.0, histories_s = 0.0;
+  for (const auto& run : results.runs)
+    for (const RunSummary& s : run) simulation_s += s.wall_s, histories_s += s.output_wall_s;
+  out << "railsim study " << study.path << ": " << study.runs.size() << " runs x "
+      << study.speeds_m_s.size() << " speeds, " << study.simulation.duration_s << " s each, "
+      << getEngineName(study.engine) << " engine, vehicle " << study.vehicle_path << "\n\n"
+      << tables;
+  out << std::setprecision(3) << "wrote " << files.size() << " files to " << out_dir.string()
+      << "\ntime: " << results.wall_s + tables_s << " s wall on "
+      << std::min(options.jobs, static_cast<int>(study.runs.size() * study.speeds_m_s.size()))
+      << " workers; summed over "
+      << "the runs: simulation " << simulation_s << " s, writing histories " << histories_s
+      << " s, tables and spectra " << tables_s << " s\n";
+  return 0;
+}
+
+}  // namespace railsim

@@ -1,0 +1,289 @@
+#include "study/study_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include <toml++/toml.h>
+
+#include "model/model_error.h"
+#include "model/model_loader.h"
+#include "study/study_file.h"
+#include "study/study_runner.h"
+#include "study/study_tables.h"
+
+namespace railsim {
+namespace {
+
+std::string where(const std::string& path, const toml::node& node, const std::string& key) {
+  return path + ":" + std::to_string(std::max<int>(1, node.source().begin.line)) + ": " + key +
+         ": ";
+}
+
+std::vector<double> readNumbers(const std::string& path, const toml::node* node,
+                                const toml::node& parent, const std::string& key) {
+  if (!node) throw ModelError(where(path, parent, key) + "missing (an array of numbers)");
+  const toml::array* array = node->as_array();
+  if (!array || array->empty())
+    throw ModelError(where(path, *node, key) + "expected a non-empty array of numbers");
+  std::vector<double> values;
+  for (const toml::node& item : *array) {
+    const std::optional<double> v = item.value<double>();
+    if (!item.is_number() || !v || !std::isfinite(*v))
+      throw ModelError(where(path, item, key) + "expected a finite number");
+    values.push_back(*v);
+  }
+  return values;
+}
+
+std::vector<std::string> readStrings(const std::string& path, const toml::node* node,
+                                     const toml::node& parent, const std::string& key) {
+  if (!node) throw ModelError(where(path, parent, key) + "missing (an array of strings)");
+  const toml::array* array = node->as_array();
+  if (!array || array->empty())
+    throw ModelError(where(path, *node, key) + "expected a non-empty array of strings");
+  std::vector<std::string> values;
+  for (const toml::node& item : *array) {
+    if (!item.is_string()) throw ModelError(where(path, item, key) + "expected a string");
+    values.push_back(*item.value<std::string>());
+  }
+  return values;
+}
+
+void checkKeys(const std::string& path, const toml::table& table, const std::string& prefix,
+               const std::set<std::string>& allowed) {
+  for (const auto& [key, node] : table)
+    if (!allowed.count(std::string(key.str())))
+      throw ModelError(where(path, node, prefix + std::string(key.str())) + "unknown key");
+}
+
+double calcMedian(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// A copy of `study` that makes the passive run and the runs labelled `label` only (all runs for
+// an empty label), and writes nothing.
+StudyDescription selectRuns(const StudyDescription& study, const std::string& label) {
+  StudyDescription copy = study;
+  copy.runs.clear();
+  for (const StudyRun& run : study.runs)
+    if (!run.control || label == "*" || run.label == label) copy.runs.push_back(run);
+  copy.histories = HistoryOutput::kNone;
+  return copy;
+}
+
+}  // namespace
+
+TrackFitRequest loadTrackFit(const std::string& path) {
+  if (std::filesystem::is_directory(path) || !std::ifstream(path))
+    throw ModelError(path + ":0: cannot open the track-fit file");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ModelError(path + ":" + std::to_string(e.source().begin.line) + ": " +
+                     std::string(e.description()));
+  }
+  checkKeys(path, root, "", {"spectra", "shortest_m", "longest_m", "columns", "vehicle"});
+  TrackFitRequest request;
+  request.path = path;
+  request.spectra = readStrings(path, root.get("spectra"), root, "spectra");
+  for (const std::string& s : request.spectra)
+    if (!isRandomTrack(s))
+      throw ModelError(where(path, *root.get("spectra"), "spectra") + "expected one of " +
+                       listTrackSpectra() + ", got \"" + s + "\"");
+  request.shortest_m = readNumbers(path, root.get("shortest_m"), root, "shortest_m");
+  request.longest_m = readNumbers(path, root.get("longest_m"), root, "longest_m");
+  for (double x : request.shortest_m)
+    if (!(x >= 0.01)) throw ModelError(where(path, root, "shortest_m") + "expected >= 0.01 m");
+  const std::vector<std::string> columns = readStrings(path, root.get("columns"), root, "columns");
+  const toml::array* vehicles = root.get("vehicle") ? root.get("vehicle")->as_array() : nullptr;
+  if (!vehicles || !vehicles->is_array_of_tables())
+    throw ModelError(where(path, root, "vehicle") + "expected [[vehicle]] tables");
+  for (const toml::node& node : *vehicles) {
+    const toml::table& vehicle = *node.as_table();
+    checkKeys(path, vehicle, "vehicle.", {"study", "speed"});
+    const toml::node* study = vehicle.get("study");
+    if (!study || !study->is_string())
+      throw ModelError(where(path, vehicle, "vehicle.study") + "expected a study file name");
+    const std::string study_path =
+        (std::filesystem::path(path).parent_path() / *study->value<std::string>())
+            .lexically_normal()
+            .string();
+    request.studies.push_back(loadStudy(study_path));
+    const toml::array* speeds = vehicle.get("speed") ? vehicle.get("speed")->as_array() : nullptr;
+    if (!speeds || !speeds->is_array_of_tables())
+      throw ModelError(where(path, vehicle, "vehicle.speed") + "expected [[vehicle.speed]] tables");
+    for (const toml::node& s : *speeds) {
+      const toml::table& row = *s.as_table();
+      checkKeys(path, row, "vehicle.speed.", {"speed_km_h", "displacement", "acceleration"});
+      PassiveReference reference;
+      reference.study = request.studies.size() - 1;
+      reference.labels = columns;
+      reference.line = static_cast<int>(row.source().begin.line);
+      const std::optional<double> v =
+          row.get("speed_km_h") ? row.get("speed_km_h")->value<double>() : std::nullopt;
+      if (!v || !(*v > 0.0))
+        throw ModelError(where(path, row, "vehicle.speed.speed_km_h") + "expected a speed > 0");
+      reference.speed_m_s = *v / 3.6;
+      const StudyDescription& owner = request.studies.back();
+      bool found = false;
+      for (double speed : owner.speeds_m_s) found |= getSpeedTag(speed) == getSpeedTag(*v / 3.6);
+      if (!found)
+        throw ModelError(where(path, row, "vehicle.speed.speed_km_h") + "the study " + owner.path +
+                         " has no run at this speed");
+      reference.displacement =
+          readNumbers(path, row.get("displacement"), row, "vehicle.speed.displacement");
+      reference.acceleration =
+          readNumbers(path, row.get("acceleration"), row, "vehicle.speed.acceleration");
+      if (reference.displacement.size() != columns.size() ||
+          reference.acceleration.size() != columns.size())
+        throw ModelError(where(path, row, "vehicle.speed") + "expected " +
+                         std::to_string(columns.size()) + " values per row, one per column");
+      request.references.push_back(std::move(reference));
+    }
+  }
+  return request;
+}
+
+std::vector<TrackFitCandidate> fitTrack(const TrackFitRequest& request, int jobs,
+                                        const std::function<void(int, int)>& progress) {
+  std::vector<VehicleDescription> vehicles;
+  for (const StudyDescription& study : request.studies) {
+    LoadOptions load;
+    load.bending_modes = study.bending_modes;
+    vehicles.push_back(loadVehicle(study.vehicle_path, load));
+  }
+  std::vector<TrackRequest> tracks;
+  for (const std::string& spectrum : request.spectra)
+    for (double shortest : request.shortest_m)
+      for (double longest : request.longest_m)
+        if (shortest < longest) {
+          TrackRequest track = request.studies[0].track;
+          track.track = spectrum;
+          track.shortest_wavelength_m = shortest;
+          track.longest_wavelength_m = longest;
+          track.scale = 1.0;
+          tracks.push_back(track);
+        }
+  std::vector<TrackFitCandidate> candidates;
+  int done = 0;
+  for (const TrackRequest& track : tracks) {
+    // Our passive RMS at scale 1, per reference.
+    TrackFitCandidate candidate;
+    candidate.track = track;
+    std::vector<StudyResults> results;
+    for (size_t s = 0; s < request.studies.size(); ++s) {
+      StudyDescription study = selectRuns(request.studies[s], "");
+      study.track = track;
+      StudyRunOptions options;
+      options.jobs = jobs;
+      results.push_back(runStudy(study, vehicles[s], {std::nullopt}, options));
+    }
+    std::vector<double> logs;  // ln(thesis / ours), per cell used
+    const auto visit = [&](const auto& use) {
+      for (const PassiveReference& ref : request.references) {
+        const StudyResults& r = results[ref.study];
+        size_t speed = 0;
+        while (getSpeedTag(r.study.speeds_m_s[speed]) != getSpeedTag(ref.speed_m_s)) ++speed;
+        const RunSummary& ours = r.runs[0][speed];
+        for (size_t i = 0; i < ref.labels.size(); ++i)
+          for (size_t q = 0; q < r.quantities.size(); ++q)
+            if (r.quantities[q].label == ref.labels[i]) {
+              if (ref.displacement[i] > 0.0) use(ref.displacement[i], ours.displacement_rms[q]);
+              if (ref.acceleration[i] > 0.0) use(ref.acceleration[i], ours.acceleration_rms[q]);
+            }
+      }
+    };
+    visit([&](double thesis, double mine) { logs.push_back(std::log(thesis / mine)); });
+    if (logs.empty()) throw ModelError(request.path + ":1: no cell of the tables matches a column");
+    const double log_scale = calcMedian(logs), scale = std::exp(log_scale);
+    std::vector<double> deviations;
+    double square_sum = 0.0;
+    for (double l : logs) {
+      deviations.push_back(std::abs(l - log_scale));
+      square_sum += (l - log_scale) * (l - log_scale);
+    }
+    candidate.residual = calcMedian(deviations);
+    candidate.rms_residual = std::sqrt(square_sum / logs.size());
+    candidate.track.scale = scale;
+    for (const PassiveReference& ref : request.references) {
+      const StudyResults& r = results[ref.study];
+      size_t speed = 0;
+      while (getSpeedTag(r.study.speeds_m_s[speed]) != getSpeedTag(ref.speed_m_s)) ++speed;
+      std::vector<double> d, a;
+      for (const std::string& label : ref.labels)
+        for (size_t q = 0; q < r.quantities.size(); ++q)
+          if (r.quantities[q].label == label) {
+            d.push_back(scale * r.runs[0][speed].displacement_rms[q]);
+            a.push_back(scale * r.runs[0][speed].acceleration_rms[q]);
+          }
+      candidate.displacement.push_back(d);
+      candidate.acceleration.push_back(a);
+    }
+    candidates.push_back(std::move(candidate));
+    if (progress) progress(++done, static_cast<int>(tracks.size()));
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.residual < b.residual; });
+  return candidates;
+}
+
+KpcFit fitKpc(const StudyDescription& study, const VehicleDescription& vehicle,
+              const std::string& run_label, double target_ratio, int jobs) {
+  StudyDescription selected = selectRuns(study, run_label);
+  if (selected.runs.size() != 2)
+    throw std::invalid_argument("the study has " +
+                                std::string(selected.runs.size() < 2 ? "no run" : "several runs") +
+                                " labelled \"" + run_label + "\"");
+  if (!(target_ratio > 0.0)) throw std::invalid_argument("the force ratio must be positive");
+  std::vector<std::optional<ControlOptions>> controls = {
+      std::nullopt, makeControlOptions(*selected.runs[1].control)};
+  KpcFit fit;
+  const double max_log = std::log(1000.0);
+  // g(x) = ln(ratio(e^x) / target): increasing in x (more K_PC, more force).
+  const auto g = [&](double x) {
+    controls[1]->kpc = std::exp(x);
+    StudyRunOptions options;
+    options.jobs = jobs;
+    const double ratio = calcForceRatio(runStudy(selected, vehicle, controls, options), 1);
+    fit.iterations.emplace_back(std::exp(x), ratio);
+    return std::log(ratio / target_ratio);
+  };
+  double x0 = std::log(selected.runs[1].control->kpc), g0 = g(x0);
+  // Bracket the root: the force grows about in proportion to K_PC, so step by -g.
+  double x1 = std::min(max_log, x0 - (std::abs(g0) > 1e-12 ? g0 : 0.1)), g1 = g(x1);
+  for (int k = 0; g0 * g1 > 0.0 && k < 12; ++k) {
+    const double step = 2.0 * (x1 - x0);
+    x0 = x1, g0 = g1;
+    x1 = std::min(max_log, x1 + step);
+    g1 = g(x1);
+    if (x1 >= max_log && g1 < 0.0) break;
+  }
+  if (g0 * g1 > 0.0)
+    throw std::runtime_error("no K_PC in (0, 1000] gives a force ratio of " +
+                             formatNumber(target_ratio) + " (reached " +
+                             formatNumber(fit.iterations.back().second) + ")");
+  // Illinois false position inside the bracket.
+  for (int k = 0; k < 40; ++k) {
+    const double x = x1 - g1 * (x1 - x0) / (g1 - g0), gx = g(x);
+    if (std::abs(gx) < 1e-3) {
+      fit.kpc = std::exp(x);
+      fit.force_ratio = fit.iterations.back().second;
+      return fit;
+    }
+    if (gx * g1 < 0.0)
+      x0 = x1, g0 = g1;
+    else
+      g0 /= 2.0;
+    x1 = x, g1 = gx;
+  }
+  throw std::runtime_error("the K_PC fit did not converge in 40 steps");
+}
+
+}  // namespace railsim

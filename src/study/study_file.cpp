@@ -1,0 +1,293 @@
+#include "study/study_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "model/model_error.h"
+#include "study/study_runner.h"
+#include "track/track_spectrum.h"
+
+namespace railsim {
+namespace {
+
+// Reads typed, range-checked values from one TOML table, naming the file, line and key of
+// anything wrong.
+class TableReader {
+ public:
+  TableReader(const std::string& path, const toml::table& table, std::string prefix)
+      : path_(path), table_(table), prefix_(std::move(prefix)) {}
+
+  [[noreturn]] void fail(const toml::node* node, const std::string& key,
+                         const std::string& what) const {
+    const auto line = node ? node->source().begin.line : table_.source().begin.line;
+    throw ModelError(path_ + ":" + std::to_string(line > 0 ? line : 1) + ": " + prefix_ + key +
+                     ": " + what);
+  }
+
+  void checkKeys(const std::set<std::string>& allowed) const {
+    for (const auto& [key, node] : table_)
+      if (!allowed.count(std::string(key.str()))) {
+        std::string list;
+        for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
+        fail(&node, std::string(key.str()), "unknown key (expected one of " + list + ")");
+      }
+  }
+
+  bool has(const std::string& key) const { return table_.contains(key); }
+  const toml::node* find(const std::string& key) const { return table_.get(key); }
+
+  std::string getString(const std::string& key, const std::string& fallback,
+                        bool required = false) const {
+    const toml::node* node = find(key);
+    if (!node) {
+      if (required) fail(nullptr, key, "missing (a string)");
+      return fallback;
+    }
+    const std::optional<std::string> value = node->value<std::string>();
+    if (!node->is_string() || !value) fail(node, key, "expected a string");
+    if (value->empty()) fail(node, key, "expected a non-empty string");
+    for (unsigned char c : *value)
+      if (c < 0x20) fail(node, key, "control characters are not allowed");
+    return *value;
+  }
+
+  double toNumber(const toml::node* node, const std::string& key) const {
+    if (!node->is_number()) fail(node, key, "expected a number");
+    const double value = node->value<double>().value_or(std::nan(""));
+    if (!std::isfinite(value)) fail(node, key, "expected a finite number");
+    return value;
+  }
+
+  // A number in (min, max] (open below) or [min, max] when `closed`.
+  double getNumber(const std::string& key, double fallback, double min, double max,
+                   bool closed = false, bool required = false) const {
+    const toml::node* node = find(key);
+    if (!node) {
+      if (required) fail(nullptr, key, "missing (a number)");
+      return fallback;
+    }
+    const double value = toNumber(node, key);
+    if (value > max || value < min || (!closed && value == min))
+      fail(node, key,
+           "expected a number in " + std::string(closed ? "[" : "(") + formatNumber(min) + ", " +
+               formatNumber(max) + "], got " + formatNumber(value));
+    return value;
+  }
+
+  long getInteger(const std::string& key, long fallback, long min, long max) const {
+    const toml::node* node = find(key);
+    if (!node) return fallback;
+    if (!node->is_integer()) fail(node, key, "expected an integer");
+    const long value = static_cast<long>(*node->value<int64_t>());
+    if (value < min || value > max)
+      fail(node, key,
+           "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+               "], got " + std::to_string(value));
+    return value;
+  }
+
+  // One positive number or an array of them, each in (0, max].
+  std::vector<double> getPositiveList(const std::string& key, double max, bool required) const {
+    const toml::node* node = find(key);
+    if (!node) {
+      if (required) fail(nullptr, key, "missing (a number or an array of numbers)");
+      return {};
+    }
+    std::vector<double> values;
+    const auto add = [&](const toml::node& item) {
+      const double value = toNumber(&item, key);
+      if (!(value > 0.0 && value <= max))
+        fail(&item, key,
+             "expected numbers in (0, " + formatNumber(max) + "], got " + formatNumber(value));
+      values.push_back(value);
+    };
+    if (const toml::array* array = node->as_array()) {
+      if (array->empty()) fail(node, key, "expected at least one number");
+      for (const toml::node& item : *array) add(item);
+    } else {
+      add(*node);
+    }
+    return values;
+  }
+
+  const toml::table* getTable(const std::string& key) const {
+    const toml::node* node = find(key);
+    if (node && !node->is_table()) fail(node, key, "expected a table ([" + key + "])");
+    return node ? node->as_table() : nullptr;
+  }
+
+  int getLine() const { return static_cast<int>(table_.source().begin.line); }
+  const std::string& getPath() const { return path_; }
+
+ private:
+  const std::string& path_;
+  const toml::table& table_;
+  std::string prefix_;
+};
+
+std::string resolvePath(const std::string& study_path, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return relative;
+  return (std::filesystem::path(study_path).parent_path() / p).lexically_normal().string();
+}
+
+TrackRequest readTrack(const TableReader& reader, const std::string& study_path) {
+  reader.checkKeys({"spectrum", "file", "seed", "band_m", "scale", "lead_in_m"});
+  TrackRequest track;
+  if (reader.has("spectrum") == reader.has("file"))
+    reader.fail(nullptr, "spectrum",
+                "give either spectrum (" + listTrackSpectra() + ") or file (a measured .csv)");
+  if (reader.has("spectrum")) {
+    track.track = reader.getString("spectrum", "");
+    if (!isRandomTrack(track.track))
+      reader.fail(reader.find("spectrum"), "spectrum",
+                  "expected one of " + listTrackSpectra() + ", got \"" + track.track + "\"");
+  } else {
+    track.track = resolvePath(study_path, reader.getString("file", ""));
+    if (!isMeasuredTrack(track.track))
+      reader.fail(reader.find("file"), "file", "expected a .csv file");
+    for (const char* key : {"seed", "band_m", "scale"})
+      if (reader.has(key))
+        reader.fail(reader.find(key), key, "is for a spectrum, not a measured file");
+  }
+  track.seed = static_cast<unsigned>(reader.getInteger("seed", 1, 0, 2147483647));
+  const std::vector<double> band = reader.getPositiveList("band_m", 1e5, false);
+  if (!band.empty()) {
+    if (band.size() != 2 || !(band[0] < band[1]) || band[0] < 0.01)
+      reader.fail(reader.find("band_m"), "band_m",
+                  "expected [SHORTEST, LONGEST] wavelengths in m, 0.01 <= SHORTEST < LONGEST");
+    track.shortest_wavelength_m = band[0];
+    track.longest_wavelength_m = band[1];
+  }
+  track.scale = reader.getNumber("scale", 1.0, 0.0, 1e3);
+  if (reader.has("lead_in_m")) track.lead_in_m = reader.getNumber("lead_in_m", 1.0, 0.0, 1e4);
+  return track;
+}
+
+// One [[run]] entry: one run, or one per K_PC value of a sweep.
+void readRun(const TableReader& reader, int entry, std::vector<StudyRun>& runs) {
+  reader.checkKeys({"label", "controller", "kpc", "sample_time_s", "acceleration_filter_Hz",
+                    "time_constant_s", "parameters"});
+  ControlRequest request;
+  request.controller = reader.getString("controller", "", true);
+  if (request.controller == "passive")
+    reader.fail(reader.find("controller"), "controller",
+                "the passive run is always made (it is the reference); list controllers only");
+  request.sample_time_s = reader.getNumber("sample_time_s", request.sample_time_s, 0.0, 1.0);
+  if (reader.has("acceleration_filter_Hz"))
+    request.acceleration_filter_Hz = reader.getNumber("acceleration_filter_Hz", 1.0, 0.0, 1e6);
+  if (reader.has("time_constant_s"))
+    request.time_constant_s = reader.getNumber("time_constant_s", 1.0, 0.0, 100.0);
+  if (const toml::table* parameters = reader.getTable("parameters"))
+    for (const auto& [key, node] : *parameters) {
+      const TableReader p(reader.getPath(), *parameters, "run.parameters.");
+      request.parameters[std::string(key.str())] = p.toNumber(&node, std::string(key.str()));
+    }
+  std::vector<double> kpcs = reader.getPositiveList("kpc", 1000.0, false);
+  if (kpcs.empty()) kpcs.push_back(request.kpc);
+  const std::string label = reader.getString("label", request.controller);
+  for (double kpc : kpcs) {
+    StudyRun run;
+    run.control = request;
+    run.control->kpc = kpc;
+    run.label = label + (kpcs.size() > 1 ? " K_PC " + formatNumber(kpc) : "");
+    run.entry = entry;
+    run.line = reader.getLine();
+    runs.push_back(std::move(run));
+  }
+}
+
+}  // namespace
+
+StudyDescription loadStudy(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw ModelError(path + ":0: is a directory, expected a study file (TOML)");
+  if (!std::ifstream(path)) throw ModelError(path + ":0: cannot open the study file");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ModelError(path + ":" + std::to_string(e.source().begin.line) + ": " +
+                     std::string(e.description()));
+  }
+  const TableReader reader(path, root, "");
+  reader.checkKeys({"title", "vehicle", "bending_modes", "engine", "speeds_km_h", "duration_s",
+                    "settle_s", "output_interval_s", "accuracy", "substeps", "histories",
+                    "psd_segment", "track", "run"});
+  StudyDescription study;
+  study.path = path;
+  study.title = reader.getString("title", std::filesystem::path(path).stem().string());
+  study.vehicle_path = resolvePath(path, reader.getString("vehicle", "", true));
+  study.bending_modes = static_cast<int>(reader.getInteger("bending_modes", 0, 1, 10));
+  if (reader.has("engine")) {
+    try {
+      study.engine = parseEngineKind(reader.getString("engine", ""));
+    } catch (const std::invalid_argument& e) {
+      reader.fail(reader.find("engine"), "engine", e.what());
+    }
+  }
+  for (double v : reader.getPositiveList("speeds_km_h", 1000.0, true))
+    study.speeds_m_s.push_back(v / 3.6);
+  SimulationOptions& sim = study.simulation;
+  sim.duration_s = reader.getNumber("duration_s", 60.0, 0.0, 3600.0);
+  sim.output_interval_s = reader.getNumber("output_interval_s", 1e-3, 0.0, 0.1);
+  if (sim.output_interval_s * 16 > sim.duration_s)
+    reader.fail(reader.find("output_interval_s"), "output_interval_s",
+                "expected at least 16 samples over duration_s");
+  sim.accuracy = reader.getNumber("accuracy", sim.accuracy, 0.0, 0.1);
+  sim.substeps = static_cast<int>(reader.getInteger("substeps", sim.substeps, 1, 1000));
+  study.settle_s =
+      reader.getNumber("settle_s", std::min(5.0, sim.duration_s / 2), 0.0, sim.duration_s, true);
+  if (study.settle_s > sim.duration_s - 16 * sim.output_interval_s)
+    reader.fail(reader.find("settle_s"), "settle_s",
+                "leaves fewer than 16 samples before duration_s");
+  const std::string histories = reader.getString("histories", "table");
+  if (histories == "none")
+    study.histories = HistoryOutput::kNone;
+  else if (histories == "table")
+    study.histories = HistoryOutput::kTable;
+  else if (histories == "all")
+    study.histories = HistoryOutput::kAll;
+  else
+    reader.fail(reader.find("histories"), "histories", "expected none, table or all");
+  study.psd_segment = static_cast<size_t>(reader.getInteger("psd_segment", 4096, 16, 1 << 24));
+
+  const toml::table* track = reader.getTable("track");
+  if (!track) reader.fail(nullptr, "track", "missing (a [track] table)");
+  study.track = readTrack(TableReader(path, *track, "track."), path);
+
+  study.runs.push_back({"Passive", std::nullopt, -1, 0});
+  if (const toml::node* runs = reader.find("run")) {
+    const toml::array* array = runs->as_array();
+    if (!array || !array->is_array_of_tables()) reader.fail(runs, "run", "expected [[run]] tables");
+    int entry = 0;
+    for (const toml::node& node : *array)
+      readRun(TableReader(path, *node.as_table(), "run."), entry++, study.runs);
+  }
+  // Each run and speed names its own files.
+  std::set<std::string> slugs, tags;
+  for (const StudyRun& run : study.runs) {
+    if (run.label.find_first_of(",\"") != std::string::npos)
+      throw ModelError(path + ":" + std::to_string(run.line) +
+                       ": run.label: commas and quotes are not allowed, got \"" + run.label + "\"");
+    if (!slugs.insert(getRunSlug(run)).second)
+      throw ModelError(path + ":" + std::to_string(run.line) + ": run.label: \"" + run.label +
+                       "\" names the same files as another run; give each run its own label");
+  }
+  for (double v : study.speeds_m_s)
+    if (!tags.insert(getSpeedTag(v)).second)
+      reader.fail(reader.find("speeds_km_h"), "speeds_km_h",
+                  "two speeds are the same to 0.1 km/h (" + getSpeedTag(v) + ")");
+  const double samples = (sim.duration_s - study.settle_s) / sim.output_interval_s;
+  if (reader.has("psd_segment") && static_cast<double>(study.psd_segment) > samples + 1)
+    reader.fail(reader.find("psd_segment"), "psd_segment",
+                "is longer than the samples after settle_s");
+  return study;
+}
+
+}  // namespace railsim

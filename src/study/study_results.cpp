@@ -1,0 +1,125 @@
+#include "study/study_results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "run/simulation_options.h"
+
+namespace railsim {
+namespace {
+
+int findCarbody(const VehicleDescription& vehicle) {
+  if (!vehicle.flexible_bodies.empty()) return vehicle.flexible_bodies[0].body;
+  int best = -1;
+  for (size_t b = 0; b < vehicle.bodies.size(); ++b)
+    if (vehicle.bodies[b].role == BodyRole::kFree &&
+        (best < 0 || vehicle.bodies[b].mass_kg > vehicle.bodies[best].mass_kg))
+      best = static_cast<int>(b);
+  return best;
+}
+
+const std::vector<double>& getColumn(const TimeHistory& history, const std::string& name) {
+  const int c = history.findChannel(name);
+  if (c < 0) throw std::logic_error("the run has no channel " + name);
+  return history.columns[c];
+}
+
+// RMS over the samples from `first`; a non-finite sample fails the run.
+double calcFiniteRms(const TimeHistory& history, const std::string& name, size_t first) {
+  const std::vector<double>& x = getColumn(history, name);
+  for (size_t k = first; k < x.size(); ++k)
+    if (!std::isfinite(x[k]))
+      throw SimulationError("channel " + name + " is not finite at t = " +
+                            std::to_string(history.columns[0][k]) + " s");
+  return calcRms(x, first);
+}
+
+}  // namespace
+
+std::vector<StudyQuantity> findStudyQuantities(const VehicleLayout& layout) {
+  const VehicleDescription& vehicle = layout.getVehicle();
+  const int carbody = findCarbody(vehicle);
+  std::vector<StudyQuantity> quantities;
+  if (carbody < 0) return quantities;
+  for (const Coordinate& c : layout.getFreeCoordinates()) {
+    if (c.body != carbody) continue;
+    StudyQuantity q;
+    q.channel = c.name;
+    q.acceleration_channel = c.name + ".acc";
+    q.factor = 1000.0;
+    q.unit = c.kind == Coordinate::Kind::kPitch ? "mrad" : "mm";
+    q.acceleration_unit = c.kind == Coordinate::Kind::kPitch ? "rad/s^2" : "m/s^2";
+    q.label = c.kind == Coordinate::Kind::kBounce  ? "z_A"
+              : c.kind == Coordinate::Kind::kPitch ? "theta_A"
+                                                   : "G_" + std::to_string(c.mode + 1);
+    quantities.push_back(q);
+  }
+  // Support points on the carbody, rear (smallest x) first.
+  std::vector<std::pair<double, std::string>> supports;
+  for (const SupportPoint& p : layout.getSupportPoints()) {
+    const BodyPoint& end = layout.getEnd(p.element, p.upper);
+    if (end.body != carbody) continue;
+    const double x = vehicle.bodies[end.body].com_position_m[0] + end.offset_from_com_m[0];
+    supports.emplace_back(x, vehicle.elements[p.element].name + (p.upper ? ".upper" : ".lower"));
+  }
+  std::stable_sort(supports.begin(), supports.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  const bool thesis_labels = supports.size() == 2 && supports[0].first < supports[1].first;
+  for (size_t s = 0; s < supports.size(); ++s) {
+    StudyQuantity q;
+    q.label = thesis_labels ? (s == 0 ? "R" : "F") : supports[s].second;
+    q.channel = supports[s].second + ".z";
+    q.acceleration_channel = supports[s].second + ".acc";
+    q.unit = "mm";
+    q.acceleration_unit = "m/s^2";
+    q.factor = 1000.0;
+    q.support = true;
+    quantities.push_back(q);
+  }
+  return quantities;
+}
+
+std::vector<DamperChannels> findDamperChannels(const VehicleDescription& vehicle) {
+  std::vector<DamperChannels> dampers;
+  for (const SemiActiveDamper& d : vehicle.semi_active_dampers)
+    dampers.push_back(
+        {d.name, d.name + ".u_F", vehicle.elements[d.element].name + ".damper_force"});
+  return dampers;
+}
+
+RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuantity>& quantities,
+                        const std::vector<DamperChannels>& dampers, bool controlled,
+                        const StudyDescription& study) {
+  const std::vector<double>& time = history.columns[0];
+  const size_t first =
+      std::lower_bound(time.begin(), time.end(), study.settle_s - 1e-9) - time.begin();
+  RunSummary summary;
+  summary.notes = history.notes;
+  for (const StudyQuantity& q : quantities) {
+    summary.displacement_rms.push_back(q.factor * calcFiniteRms(history, q.channel, first));
+    summary.acceleration_rms.push_back(calcFiniteRms(history, q.acceleration_channel, first));
+  }
+  for (const DamperChannels& d : dampers)
+    summary.damper_force_rms.push_back(
+        calcFiniteRms(history, controlled ? d.controlled : d.passive, first));
+  const double rate = 1.0 / study.simulation.output_interval_s;
+  WelchOptions welch;
+  welch.segment_length = std::min(study.psd_segment, time.size() - first);
+  for (const StudyQuantity& q : quantities) {
+    if (!q.support) continue;
+    const std::vector<double>& a = getColumn(history, q.acceleration_channel);
+    summary.support_psd.push_back(
+        calcWelchPsd(std::vector<double>(a.begin() + first, a.end()), rate, welch));
+  }
+  return summary;
+}
+
+double calcMeanDamperForce(const RunSummary& summary) {
+  if (summary.damper_force_rms.empty()) return 0.0;
+  double sum = 0.0;
+  for (double f : summary.damper_force_rms) sum += f;
+  return sum / summary.damper_force_rms.size();
+}
+
+}  // namespace railsim

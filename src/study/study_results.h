@@ -1,0 +1,64 @@
+// What a study measures, per (run, speed): the RMS of the thesis's table quantities (carbody
+// bounce, pitch, bending modes and support points; displacement and acceleration), the RMS of
+// each damper's force, and the Welch PSD of the support points' accelerations.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/spectrum.h"
+#include "run/vehicle_layout.h"
+#include "study/study_description.h"
+
+namespace railsim {
+
+// One column of the thesis's tables: a channel, shown in `unit` after multiplying by `factor`.
+struct StudyQuantity {
+  std::string label;    // "z_A", "theta_A", "G_1", "R", "F"
+  std::string channel;  // displacement channel; the acceleration is channel + ".acc" or its pair
+  std::string acceleration_channel;
+  std::string unit, acceleration_unit;  // "mm" / "m/s^2", "mrad" / "rad/s^2"
+  double factor = 1.0;                  // displacement channel unit -> unit
+  bool support = false;                 // a support point (its acceleration PSD is recorded)
+};
+
+// The table's quantities for a vehicle: its carbody (the first flexible body, else the heaviest
+// free body) bounce, pitch and bending coordinates, then its support points, rear (smaller x)
+// first; with two supports they are labelled R and F as in the thesis.
+std::vector<StudyQuantity> findStudyQuantities(const VehicleLayout& layout);
+
+// Per semi-active damper of the vehicle: the channel of its force in a controlled run (u_F) and
+// that of the passive damper it replaces in the passive run (<element>.damper_force).
+struct DamperChannels {
+  std::string name;
+  std::string controlled, passive;
+};
+std::vector<DamperChannels> findDamperChannels(const VehicleDescription& vehicle);
+
+struct RunSummary {
+  std::vector<double> displacement_rms, acceleration_rms;  // per quantity, in its unit
+  std::vector<double> damper_force_rms;                    // per damper, N
+  std::vector<Spectrum> support_psd;                       // per support quantity, (m/s^2)^2/Hz
+  std::vector<std::string> notes;                          // what the run was
+  double wall_s = 0.0;                                     // simulation's wall time
+  double output_wall_s = 0.0;                              // writing its history
+};
+
+// RMS over [settle, end] of every quantity and damper force of `history`. Throws
+// SimulationError for a non-finite value (a run that went wrong is not a result).
+RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuantity>& quantities,
+                        const std::vector<DamperChannels>& dampers, bool controlled,
+                        const StudyDescription& study);
+
+// Mean over dampers of the RMS force.
+double calcMeanDamperForce(const RunSummary& summary);
+
+struct StudyResults {
+  StudyDescription study;
+  std::vector<StudyQuantity> quantities;
+  std::vector<DamperChannels> dampers;
+  std::vector<std::vector<RunSummary>> runs;  // runs[run][speed], study.runs' order
+  double wall_s = 0.0;
+};
+
+}  // namespace railsim

@@ -1,0 +1,154 @@
+#include "study/study_runner.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "io/time_history_csv.h"
+#include "run/engine.h"
+
+namespace railsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double getSeconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// The columns a history file holds: all, or those the tables use plus the dampers' force,
+// required force and current.
+std::vector<size_t> selectHistoryColumns(const TimeHistory& history, const StudyResults& results,
+                                         bool controlled) {
+  std::vector<size_t> columns;
+  if (results.study.histories == HistoryOutput::kAll) return columns;  // empty: every column
+  const auto add = [&](const std::string& name) {
+    const int c = history.findChannel(name);
+    if (c > 0) columns.push_back(static_cast<size_t>(c));
+  };
+  for (const StudyQuantity& q : results.quantities) add(q.channel);
+  for (const StudyQuantity& q : results.quantities) add(q.acceleration_channel);
+  for (const DamperChannels& d : results.dampers) {
+    add(controlled ? d.controlled : d.passive);
+    if (controlled) add(d.name + ".u_R");
+    if (controlled) add(d.name + ".I");
+  }
+  return columns;
+}
+
+}  // namespace
+
+std::string getRunSlug(const StudyRun& run) {
+  std::string slug;
+  for (char c : run.label) {
+    const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const bool keep = (lower >= 'a' && lower <= 'z') || (lower >= '0' && lower <= '9') || c == '.';
+    if (keep)
+      slug += lower;
+    else if (!slug.empty() && slug.back() != '_')
+      slug += '_';
+  }
+  while (!slug.empty() && slug.back() == '_') slug.pop_back();
+  return slug.empty() ? "run" : slug;
+}
+
+std::string getSpeedTag(double speed_m_s) {
+  const long tenths = std::lround(speed_m_s * 36.0);
+  return std::to_string(tenths / 10) + (tenths % 10 ? "." + std::to_string(tenths % 10) : "") +
+         "kmh";
+}
+
+std::string getHistoryFileName(const StudyRun& run, double speed_m_s) {
+  return "history_" + getRunSlug(run) + "_" + getSpeedTag(speed_m_s) + ".csv";
+}
+
+StudyResults runStudy(const StudyDescription& study, const VehicleDescription& vehicle,
+                      const std::vector<std::optional<ControlOptions>>& controls,
+                      const StudyRunOptions& options) {
+  const Clock::time_point start = Clock::now();
+  const VehicleLayout passive(vehicle, false);
+  const bool any_control = controls.size() > 1;
+  const VehicleLayout semi_active(vehicle, any_control);
+  StudyResults results;
+  results.study = study;
+  results.quantities = findStudyQuantities(passive);
+  results.dampers = findDamperChannels(vehicle);
+  const size_t n_runs = study.runs.size(), n_speeds = study.speeds_m_s.size();
+  results.runs.assign(n_runs, std::vector<RunSummary>(n_speeds));
+
+  // One track for every pair, built once (a random one is synthesized here).
+  const TrackInput track = makeTrackInput(study.track, vehicle);
+  const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
+
+  const int total = static_cast<int>(n_runs * n_speeds);
+  std::vector<std::exception_ptr> errors(total);
+  std::atomic<int> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  std::mutex progress_mutex;
+  const auto work = [&]() {
+    for (int job; !failed && (job = next++) < total;) {
+      const size_t r = job / n_speeds, s = job % n_speeds;
+      try {
+        const StudyRun& run = study.runs[r];
+        const ControlOptions* control = controls[r] ? &*controls[r] : nullptr;
+        const Clock::time_point begin = Clock::now();
+        const std::unique_ptr<Engine> engine =
+            makeEngine(study.engine, control ? semi_active : passive);
+        const ProfileExcitation excitation(track.profile, study.speeds_m_s[s], offsets,
+                                           track.front_start_m);
+        TimeHistory history = engine->simulate(excitation, study.simulation, control);
+        history.notes = {"railsim study " + study.path, "run=" + run.label,
+                         std::string("engine=") + getEngineName(study.engine),
+                         "speed_km_h=" + formatNumber(study.speeds_m_s[s] * 3.6)};
+        if (control)
+          for (const std::string& line : describeControl(*control, vehicle))
+            history.notes.push_back(line);
+        RunSummary summary =
+            summarizeRun(history, results.quantities, results.dampers, control != nullptr, study);
+        summary.wall_s = getSeconds(begin);
+        if (!options.history_dir.empty()) {
+          const Clock::time_point write = Clock::now();
+          writeTimeHistoryCsv(
+              options.history_dir + "/" + getHistoryFileName(run, study.speeds_m_s[s]), history,
+              selectHistoryColumns(history, results, control != nullptr));
+          summary.output_wall_s = getSeconds(write);
+        }
+        results.runs[r][s] = std::move(summary);
+      } catch (...) {
+        errors[job] = std::current_exception();
+        failed = true;
+      }
+      const int finished = ++done;
+      if (options.progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(finished, total);
+      }
+    }
+  };
+  const int workers = std::max(1, std::min(options.jobs, total));
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  for (int job = 0; job < total; ++job)
+    if (errors[job]) {
+      const StudyRun& run = study.runs[job / n_speeds];
+      const std::string where =
+          "run \"" + run.label + "\" at " + getSpeedTag(study.speeds_m_s[job % n_speeds]) + ": ";
+      try {
+        std::rethrow_exception(errors[job]);
+      } catch (const SimulationError& e) {
+        throw SimulationError(where + e.what());
+      } catch (const ControllerRunError& e) {
+        throw ControllerRunError(where + e.what());
+      }
+      // anything else (bad input found late, a write that failed) keeps its own type and text
+    }
+  results.wall_s = getSeconds(start);
+  return results;
+}
+
+}  // namespace railsim

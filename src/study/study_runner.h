@@ -1,0 +1,37 @@
+// Runs a study: every (run, speed) pair on the same track, spread over worker threads. Each pair
+// is an independent simulation with its own engine, so the results do not depend on how many
+// workers there are or in which order they finish.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "study/study_results.h"
+
+namespace railsim {
+
+struct StudyRunOptions {
+  int jobs = 1;
+  // Each run's time history goes to <history_dir>/<getHistoryFileName>; empty: none written.
+  std::string history_dir;
+  // Called after each finished pair with (done, total), from one worker at a time.
+  std::function<void(int, int)> progress;
+};
+
+// "history_<run slug>_<speed>.csv"; see getRunSlug and getSpeedTag.
+std::string getHistoryFileName(const StudyRun& run, double speed_m_s);
+// The label in lower case with every run of other characters than [a-z0-9.] as one '_'.
+std::string getRunSlug(const StudyRun& run);
+// "80kmh", "80.5kmh": the speed in km/h to 0.1 km/h.
+std::string getSpeedTag(double speed_m_s);
+
+// controls[r] is the resolved control of study.runs[r] (nullopt for the passive run). Throws the
+// first failed pair's error (in (run, speed) order) after every worker has stopped:
+// std::runtime_error naming the run and speed, ControllerRunError or SimulationError.
+StudyResults runStudy(const StudyDescription& study, const VehicleDescription& vehicle,
+                      const std::vector<std::optional<ControlOptions>>& controls,
+                      const StudyRunOptions& options);
+
+}  // namespace railsim

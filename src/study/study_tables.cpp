@@ -1,0 +1,221 @@
+#include "study/study_tables.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "study/study_runner.h"
+
+namespace railsim {
+namespace {
+
+constexpr int kLabelWidth = 26, kCellWidth = 11;
+
+std::string formatCell(double value, const char* format = "%.4g") {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string pad(const std::string& text, int width, bool left = false) {
+  if (static_cast<int>(text.size()) >= width) return text + " ";
+  const std::string space(width - text.size(), ' ');
+  return left ? text + space : space + text;
+}
+
+// Variation % against the passive value; 0 when the passive value is 0 (nothing to vary).
+double variation(double passive, double run) {
+  return passive > 0.0 ? calcVariationPercent(passive, run) : 0.0;
+}
+
+double meanOverSpeeds(const StudyResults& results, size_t run) {
+  double sum = 0.0;
+  for (const RunSummary& s : results.runs[run]) sum += calcMeanDamperForce(s);
+  return sum / results.runs[run].size();
+}
+
+void printBlock(std::ostream& out, const StudyResults& results, size_t speed, bool acceleration) {
+  const std::vector<StudyQuantity>& q = results.quantities;
+  out << pad(acceleration ? "accelerations" : "displacements", kLabelWidth, true);
+  for (const StudyQuantity& quantity : q)
+    out << pad("[" + (acceleration ? quantity.acceleration_unit : quantity.unit) + "]", kCellWidth);
+  out << "\n";
+  const auto values = [&](size_t run) -> const std::vector<double>& {
+    const RunSummary& s = results.runs[run][speed];
+    return acceleration ? s.acceleration_rms : s.displacement_rms;
+  };
+  for (size_t r = 0; r < results.runs.size(); ++r) {
+    out << pad(results.study.runs[r].label, kLabelWidth, true);
+    for (double v : values(r)) out << pad(formatCell(v), kCellWidth);
+    out << "\n";
+    if (r == 0) continue;
+    out << pad("  variation [%]", kLabelWidth, true);
+    for (size_t i = 0; i < q.size(); ++i)
+      out << pad(formatCell(variation(values(0)[i], values(r)[i]), "%.2f"), kCellWidth);
+    out << "\n";
+  }
+}
+
+void printForces(std::ostream& out, const StudyResults& results, size_t speed) {
+  if (results.dampers.empty()) return;
+  out << pad("damper force RMS [N]", kLabelWidth, true);
+  for (const DamperChannels& d : results.dampers) out << pad(d.name, kCellWidth);
+  out << pad("mean", kCellWidth) << pad("ratio", kCellWidth) << "\n";
+  const double passive = calcMeanDamperForce(results.runs[0][speed]);
+  for (size_t r = 0; r < results.runs.size(); ++r) {
+    const RunSummary& s = results.runs[r][speed];
+    out << pad(results.study.runs[r].label, kLabelWidth, true);
+    for (double f : s.damper_force_rms) out << pad(formatCell(f), kCellWidth);
+    const double mean = calcMeanDamperForce(s);
+    out << pad(formatCell(mean), kCellWidth)
+        << pad(passive > 0.0 ? formatCell(mean / passive, "%.3f") : "-", kCellWidth) << "\n";
+  }
+}
+
+// The runs of each [[run]] entry with more than one K_PC value.
+std::map<int, std::vector<size_t>> findSweeps(const StudyResults& results) {
+  std::map<int, std::vector<size_t>> entries;
+  for (size_t r = 1; r < results.study.runs.size(); ++r)
+    entries[results.study.runs[r].entry].push_back(r);
+  for (auto it = entries.begin(); it != entries.end();)
+    it = it->second.size() > 1 ? std::next(it) : entries.erase(it);
+  return entries;
+}
+
+// Mean over the speeds of the variation % of a quantity's acceleration.
+double meanAccelerationVariation(const StudyResults& results, size_t run, size_t quantity) {
+  double sum = 0.0;
+  for (size_t s = 0; s < results.runs[run].size(); ++s)
+    sum += variation(results.runs[0][s].acceleration_rms[quantity],
+                     results.runs[run][s].acceleration_rms[quantity]);
+  return sum / results.runs[run].size();
+}
+
+}  // namespace
+
+double calcForceRatio(const StudyResults& results, size_t run) {
+  const double passive = meanOverSpeeds(results, 0);
+  return passive > 0.0 ? meanOverSpeeds(results, run) / passive : 0.0;
+}
+
+std::string formatStudyTables(const StudyResults& results) {
+  const StudyDescription& study = results.study;
+  std::ostringstream out;
+  for (size_t s = 0; s < study.speeds_m_s.size(); ++s) {
+    out << study.title << ": " << formatCell(study.speeds_m_s[s] * 3.6, "%.1f")
+        << " km/h, RMS over " << study.settle_s << "-" << study.simulation.duration_s << " s, "
+        << getEngineName(study.engine) << " engine\n\n";
+    out << pad("", kLabelWidth, true);
+    for (const StudyQuantity& q : results.quantities) out << pad(q.label, kCellWidth);
+    out << "\n";
+    printBlock(out, results, s, false);
+    printBlock(out, results, s, true);
+    out << "\n";
+    printForces(out, results, s);
+    out << "\n";
+  }
+  if (!results.dampers.empty() && results.runs.size() > 1) {
+    out << study.title << ": mean over the speeds of the mean damper force RMS\n\n"
+        << pad("", kLabelWidth, true) << pad("force [N]", kCellWidth) << pad("ratio", kCellWidth)
+        << "\n";
+    for (size_t r = 0; r < results.runs.size(); ++r)
+      out << pad(study.runs[r].label, kLabelWidth, true)
+          << pad(formatCell(meanOverSpeeds(results, r)), kCellWidth)
+          << pad(formatCell(calcForceRatio(results, r), "%.3f"), kCellWidth) << "\n";
+    out << "\n";
+  }
+  for (const auto& [entry, runs] : findSweeps(results)) {
+    out << study.title << ": K_PC sweep of \"" << study.runs[runs[0]].control->controller
+        << "\", mean over the speeds of the acceleration variation [%]\n\n"
+        << pad("K_PC", kCellWidth) << pad("force ratio", 13);
+    for (const StudyQuantity& q : results.quantities) out << pad(q.label, kCellWidth);
+    out << "\n";
+    for (size_t r : runs) {
+      out << pad(formatCell(study.runs[r].control->kpc), kCellWidth)
+          << pad(formatCell(calcForceRatio(results, r), "%.3f"), 13);
+      for (size_t i = 0; i < results.quantities.size(); ++i)
+        out << pad(formatCell(meanAccelerationVariation(results, r, i), "%.2f"), kCellWidth);
+      out << "\n";
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::vector<std::pair<std::string, std::string>> formatStudyCsvFiles(const StudyResults& results) {
+  const StudyDescription& study = results.study;
+  std::vector<std::pair<std::string, std::string>> files;
+  const auto speed = [&](size_t s) { return formatCell(study.speeds_m_s[s] * 3.6, "%.10g"); };
+
+  std::ostringstream rms;
+  rms << "speed_km_h,run,quantity,channel,kind,unit,rms,variation_percent\n";
+  for (size_t s = 0; s < study.speeds_m_s.size(); ++s)
+    for (size_t r = 0; r < results.runs.size(); ++r)
+      for (size_t i = 0; i < results.quantities.size(); ++i)
+        for (bool acc : {false, true}) {
+          const StudyQuantity& q = results.quantities[i];
+          const auto& mine =
+              acc ? results.runs[r][s].acceleration_rms : results.runs[r][s].displacement_rms;
+          const auto& passive =
+              acc ? results.runs[0][s].acceleration_rms : results.runs[0][s].displacement_rms;
+          rms << speed(s) << "," << study.runs[r].label << "," << q.label << ","
+              << (acc ? q.acceleration_channel : q.channel) << ","
+              << (acc ? "acceleration" : "displacement") << ","
+              << (acc ? q.acceleration_unit : q.unit) << "," << formatCell(mine[i], "%.10g") << ","
+              << formatCell(variation(passive[i], mine[i]), "%.10g") << "\n";
+        }
+  files.emplace_back("rms.csv", rms.str());
+
+  std::ostringstream forces;
+  forces << "speed_km_h,run,damper,channel,rms_N\n";
+  for (size_t s = 0; s < study.speeds_m_s.size(); ++s)
+    for (size_t r = 0; r < results.runs.size(); ++r) {
+      for (size_t d = 0; d < results.dampers.size(); ++d)
+        forces << speed(s) << "," << study.runs[r].label << "," << results.dampers[d].name << ","
+               << (r == 0 ? results.dampers[d].passive : results.dampers[d].controlled) << ","
+               << formatCell(results.runs[r][s].damper_force_rms[d], "%.10g") << "\n";
+      forces << speed(s) << "," << study.runs[r].label << ",mean,,"
+             << formatCell(calcMeanDamperForce(results.runs[r][s]), "%.10g") << "\n";
+    }
+  files.emplace_back("forces.csv", forces.str());
+
+  const auto sweeps = findSweeps(results);
+  if (!sweeps.empty()) {
+    std::ostringstream sweep;
+    sweep << "run,controller,kpc,force_ratio";
+    for (const StudyQuantity& q : results.quantities) sweep << ",variation_percent_acc_" << q.label;
+    sweep << "\n";
+    for (const auto& [entry, runs] : sweeps)
+      for (size_t r : runs) {
+        sweep << study.runs[r].label << "," << study.runs[r].control->controller << ","
+              << formatCell(study.runs[r].control->kpc, "%.10g") << ","
+              << formatCell(calcForceRatio(results, r), "%.10g");
+        for (size_t i = 0; i < results.quantities.size(); ++i)
+          sweep << "," << formatCell(meanAccelerationVariation(results, r, i), "%.10g");
+        sweep << "\n";
+      }
+    files.emplace_back("sweep.csv", sweep.str());
+  }
+
+  for (size_t s = 0; s < study.speeds_m_s.size() && !results.runs[0][s].support_psd.empty(); ++s) {
+    std::ostringstream psd;
+    psd << "frequency_Hz";
+    for (size_t r = 0; r < results.runs.size(); ++r)
+      for (const StudyQuantity& q : results.quantities)
+        if (q.support) psd << "," << getRunSlug(study.runs[r]) << "." << q.label << ".acc";
+    psd << "\n";
+    const Spectrum& first = results.runs[0][s].support_psd.at(0);
+    for (size_t k = 0; k < first.frequency_Hz.size(); ++k) {
+      psd << formatCell(first.frequency_Hz[k], "%.10g");
+      for (size_t r = 0; r < results.runs.size(); ++r)
+        for (const Spectrum& p : results.runs[r][s].support_psd)
+          psd << "," << formatCell(p.psd[k], "%.10g");
+      psd << "\n";
+    }
+    files.emplace_back("psd_" + getSpeedTag(study.speeds_m_s[s]) + ".csv", psd.str());
+  }
+  return files;
+}
+
+}  // namespace railsim

@@ -1,0 +1,28 @@
+// The thesis's tables (5.2-5.24) from a study's results: per speed, the RMS of displacement and
+// acceleration of each quantity for every run with the variation % against the passive run,
+// then the dampers' RMS force and its ratio to the passive damper's; a summary over the speeds;
+// and for a [[run]] with a list of K_PC values, the sweep (force ratio and variation % against
+// K_PC, Fig. 5.7). As text for the terminal and as CSV files.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "study/study_results.h"
+
+namespace railsim {
+
+// Variation % = 100 (rms_passive - rms_run) / rms_passive, as the thesis defines it (positive
+// is better); numbers to four significant digits.
+std::string formatStudyTables(const StudyResults& results);
+
+// Ratio of a run's mean damper force RMS, averaged over the speeds, to the passive run's (the
+// thesis's 3.13 for SkyHook on configuration 1). 0 when the vehicle has no semi-active damper.
+double calcForceRatio(const StudyResults& results, size_t run);
+
+// File name and contents of every CSV of the tables: rms.csv, forces.csv, sweep.csv (when the
+// study has a sweep) and psd_<speed>.csv per speed.
+std::vector<std::pair<std::string, std::string>> formatStudyCsvFiles(const StudyResults& results);
+
+}  // namespace railsim
