@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One-step setup for a fresh Debian 12 machine: installs what is missing (apt-get, as root or
 # through sudo), builds, then runs the main job or the tests.
-#   ./setup.sh run    modal analysis of the default vehicle, models/config1.urdf
+#   ./setup.sh run    the thesis's section-5.1 study, studies/section_5_1.toml
 #   ./setup.sh test   the whole test suite with ctest
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -14,7 +14,8 @@ fi
 
 # Build tools and the Debian packages the build needs (README.md says why each is there).
 packages=(g++ make cmake pkg-config libeigen3-dev libsimbody-dev liburdfdom-dev libtinyxml-dev
-          libtinyxml2-dev libconsole-bridge-dev libgtest-dev libbenchmark-dev libfftw3-dev)
+          libtinyxml2-dev libconsole-bridge-dev libgtest-dev libbenchmark-dev libfftw3-dev
+          libtomlplusplus-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -30,7 +31,7 @@ cmake -S . -B build
 cmake --build build -j "$(nproc)"
 
 if [[ "$job" == run ]]; then
-  ./build/railsim modes models/config1.urdf
+  ./build/railsim study studies/section_5_1.toml --out section_5_1_results
 else
   ctest --test-dir build --output-on-failure -j "$(nproc)"
 fi

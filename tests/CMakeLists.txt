@@ -73,3 +73,12 @@ foreach(config config1 config2)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endforeach()
 endforeach()
+
+# The shipped chapter-5 studies (state-space engine) and the K_PC sweep: each prints its tables and
+# writes its CSVs into the build tree.
+foreach(study section_5_1 section_5_2 section_5_3 section_5_4 kpc_sweep_5_1)
+  add_test(NAME study_${study}
+           COMMAND railsim study studies/${study}.toml --out ${CMAKE_CURRENT_BINARY_DIR}/${study}_results
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(study_${study} PROPERTIES FAIL_REGULAR_EXPRESSION "[ (]-?(nan|inf)")
+endforeach()
