@@ -1,6 +1,7 @@
 #include "io/time_history_csv.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -55,11 +56,10 @@ std::vector<size_t> resolveColumns(const TimeHistory& history, const std::vector
   if (samples > 0)
     for (size_t c : order)
       if (c >= history.columns.size() || history.columns[c].size() != samples)
-        throw std::logic_error(what + ": channel " + history.names[c] + " has " +
-                               std::to_string(c < history.columns.size()
-                                                  ? history.columns[c].size()
-                                                  : 0) +
-                               " samples, time_s has " + std::to_string(samples));
+        throw std::logic_error(
+            what + ": channel " + history.names[c] + " has " +
+            std::to_string(c < history.columns.size() ? history.columns[c].size() : 0) +
+            " samples, time_s has " + std::to_string(samples));
   return order;
 }
 
@@ -138,11 +138,13 @@ void formatCsv(const TimeHistory& history, const std::vector<size_t>& order, Flu
   throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
 }
 
-// The file beside `path` that becomes it on commit(); removed if never committed.
+// The file beside `path` that becomes it on commit(); removed if never committed. Its name is
+// unique to the process and, through the counter, to the call: studies write on worker threads.
 class TemporaryFile {
  public:
   explicit TemporaryFile(const std::string& path)
-      : path_(path), temporary_(path + ".tmp." + std::to_string(::getpid())) {
+      : path_(path),
+        temporary_(path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(count_++)) {
     fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd_ < 0) throwCannotWrite(path_);
   }
@@ -172,6 +174,7 @@ class TemporaryFile {
   }
 
  private:
+  static inline std::atomic<unsigned> count_{0};
   std::string path_, temporary_;
   int fd_ = -1;
   bool committed_ = false;
@@ -307,8 +310,7 @@ TimeHistory readTimeHistoryCsv(const std::string& path) {
     splitFields(line, [&](std::string_view field) {
       if (count >= expected || !parseField(field, values[count]))
         throw ModelError(path + ":" + std::to_string(number) + ": expected " +
-                         std::to_string(expected) + " numbers, got \"" + std::string(line) +
-                         "\"");
+                         std::to_string(expected) + " numbers, got \"" + std::string(line) + "\"");
       ++count;
     });
     if (count != expected)

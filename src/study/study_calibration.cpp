@@ -255,28 +255,35 @@ KpcFit fitKpc(const StudyDescription& study, const VehicleDescription& vehicle,
     fit.iterations.emplace_back(std::exp(x), ratio);
     return std::log(ratio / target_ratio);
   };
+  constexpr double kTolerance = 1e-3;  // in ln(ratio)
+  const auto done = [&](double x) {
+    fit.kpc = std::exp(x);
+    fit.force_ratio = fit.iterations.back().second;
+    return fit;
+  };
   double x0 = std::log(selected.runs[1].control->kpc), g0 = g(x0);
-  // Bracket the root: the force grows about in proportion to K_PC, so step by -g.
-  double x1 = std::min(max_log, x0 - (std::abs(g0) > 1e-12 ? g0 : 0.1)), g1 = g(x1);
-  for (int k = 0; g0 * g1 > 0.0 && k < 12; ++k) {
-    const double step = 2.0 * (x1 - x0);
+  if (std::abs(g0) < kTolerance) return done(x0);
+  // Bracket the root: the force grows about in proportion to K_PC, so step by -g (at least 0.05).
+  double step = -g0;
+  if (std::abs(step) < 0.05) step = std::copysign(0.05, step);
+  double x1 = std::min(max_log, x0 + step), g1 = g(x1);
+  for (int k = 0; g0 * g1 > 0.0 && k < 12 && !(x1 >= max_log && g1 < 0.0); ++k) {
+    step *= 2.0;
     x0 = x1, g0 = g1;
     x1 = std::min(max_log, x1 + step);
     g1 = g(x1);
-    if (x1 >= max_log && g1 < 0.0) break;
   }
-  if (g0 * g1 > 0.0)
+  if (g0 * g1 > 0.0) {
+    double reached = 0.0;
+    for (const auto& tried : fit.iterations) reached = std::max(reached, tried.second);
     throw std::runtime_error("no K_PC in (0, 1000] gives a force ratio of " +
-                             formatNumber(target_ratio) + " (reached " +
-                             formatNumber(fit.iterations.back().second) + ")");
+                             formatNumber(target_ratio) +
+                             " (the largest reached: " + formatNumber(reached) + ")");
+  }
   // Illinois false position inside the bracket.
   for (int k = 0; k < 40; ++k) {
     const double x = x1 - g1 * (x1 - x0) / (g1 - g0), gx = g(x);
-    if (std::abs(gx) < 1e-3) {
-      fit.kpc = std::exp(x);
-      fit.force_ratio = fit.iterations.back().second;
-      return fit;
-    }
+    if (std::abs(gx) < kTolerance) return done(x);
     if (gx * g1 < 0.0)
       x0 = x1, g0 = g1;
     else

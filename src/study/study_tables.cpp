@@ -1,5 +1,6 @@
 #include "study/study_tables.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -92,7 +93,52 @@ double meanAccelerationVariation(const StudyResults& results, size_t run, size_t
   return sum / results.runs[run].size();
 }
 
+// The sum over the support points of their PSDs, each bin averaged with its neighbours (5 bins).
+std::vector<double> calcSmoothedSupportPsd(const RunSummary& run) {
+  const size_t n = run.support_psd[0].psd.size();
+  std::vector<double> sum(n, 0.0), smooth(n, 0.0);
+  for (const Spectrum& s : run.support_psd)
+    for (size_t k = 0; k < n; ++k) sum[k] += s.psd[k];
+  for (size_t k = 0; k < n; ++k) {
+    const size_t first = k < 2 ? 0 : k - 2, last = std::min(n - 1, k + 2);
+    for (size_t j = first; j <= last; ++j) smooth[k] += sum[j] / (last - first + 1);
+  }
+  return smooth;
+}
+
+void printBands(std::ostream& out, const StudyResults& results, size_t speed) {
+  if (results.runs[0][speed].support_psd.empty() || results.runs.size() < 2) return;
+  out << "support-point acceleration PSD against passive: largest cut, and where below passive\n";
+  for (size_t r = 1; r < results.runs.size(); ++r) {
+    const EffectiveBand b = findEffectiveBand(results.runs[0][speed], results.runs[r][speed]);
+    out << pad(results.study.runs[r].label, kLabelWidth, true)
+        << formatCell(b.reduction_percent, "%.0f") << " % at " << formatCell(b.peak_Hz, "%.1f")
+        << " Hz, below passive from " << formatCell(b.low_Hz, "%.1f") << " to "
+        << formatCell(b.high_Hz, "%.1f") << " Hz\n";
+  }
+}
+
 }  // namespace
+
+EffectiveBand findEffectiveBand(const RunSummary& passive, const RunSummary& controlled) {
+  EffectiveBand band;
+  if (passive.support_psd.empty() || controlled.support_psd.empty()) return band;
+  const std::vector<double> p = calcSmoothedSupportPsd(passive),
+                            c = calcSmoothedSupportPsd(controlled);
+  const std::vector<double>& f = passive.support_psd[0].frequency_Hz;
+  const auto ratio = [&](size_t k) { return p[k] > 0.0 ? c[k] / p[k] : 1.0; };
+  size_t best = 1;
+  for (size_t k = 1; k < f.size() && f[k] < 40.0; ++k)
+    if (ratio(k) < ratio(best)) best = k;
+  size_t low = best, high = best;
+  while (low > 0 && ratio(low - 1) < 1.0) --low;
+  while (high + 1 < f.size() && ratio(high + 1) < 1.0) ++high;
+  band.peak_Hz = f[best];
+  band.reduction_percent = 100.0 * (1.0 - ratio(best));
+  band.low_Hz = f[low];
+  band.high_Hz = f[high];
+  return band;
+}
 
 double calcForceRatio(const StudyResults& results, size_t run) {
   const double passive = meanOverSpeeds(results, 0);
@@ -113,6 +159,8 @@ std::string formatStudyTables(const StudyResults& results) {
     printBlock(out, results, s, true);
     out << "\n";
     printForces(out, results, s);
+    out << "\n";
+    printBands(out, results, s);
     out << "\n";
   }
   if (!results.dampers.empty() && results.runs.size() > 1) {
@@ -179,6 +227,20 @@ std::vector<std::pair<std::string, std::string>> formatStudyCsvFiles(const Study
              << formatCell(calcMeanDamperForce(results.runs[r][s]), "%.10g") << "\n";
     }
   files.emplace_back("forces.csv", forces.str());
+
+  if (!results.runs[0][0].support_psd.empty()) {
+    std::ostringstream bands;
+    bands << "speed_km_h,run,largest_cut_Hz,largest_cut_percent,below_passive_from_Hz,"
+             "below_passive_to_Hz\n";
+    for (size_t s = 0; s < study.speeds_m_s.size(); ++s)
+      for (size_t r = 1; r < results.runs.size(); ++r) {
+        const EffectiveBand b = findEffectiveBand(results.runs[0][s], results.runs[r][s]);
+        bands << speed(s) << "," << study.runs[r].label << "," << formatCell(b.peak_Hz, "%.10g")
+              << "," << formatCell(b.reduction_percent, "%.10g") << ","
+              << formatCell(b.low_Hz, "%.10g") << "," << formatCell(b.high_Hz, "%.10g") << "\n";
+      }
+    files.emplace_back("bands.csv", bands.str());
+  }
 
   const auto sweeps = findSweeps(results);
   if (!sweeps.empty()) {

@@ -53,15 +53,16 @@ TEST_F(CliStudyTest, PrintsTheTablesAndWritesEveryFile) {
   EXPECT_NE(r.out.find("damper force RMS [N]"), std::string::npos);
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
   EXPECT_EQ(r.err, "");  // not a terminal: no progress bar
-  for (const char* file : {"tables.txt", "rms.csv", "forces.csv", "psd_80kmh.csv", "psd_160kmh.csv",
-                           "history_passive_80kmh.csv", "history_skyhook_160kmh.csv"})
+  for (const char* file :
+       {"tables.txt", "rms.csv", "forces.csv", "bands.csv", "psd_80kmh.csv", "psd_160kmh.csv",
+        "history_passive_80kmh.csv", "history_skyhook_160kmh.csv"})
     EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
   size_t entries = 0;
   for (const auto& e : fs::directory_iterator(out)) {
     ++entries;
     EXPECT_EQ(e.path().filename().string().rfind(".railsim", 0), std::string::npos);
   }
-  EXPECT_EQ(entries, 9u);
+  EXPECT_EQ(entries, 10u);
   EXPECT_EQ(test::readText((out / "tables.txt").string()).substr(0, 20),
             r.out.substr(r.out.find("\n\n") + 2, 20));
 }

@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "model/model_error.h"
@@ -233,6 +235,22 @@ TEST_F(TimeHistoryCsvTest, WritesTheSelectedColumnsAfterTime) {
   fs::remove(path);
   EXPECT_THROW(writeTimeHistoryCsv(path, history, {1, 5}), std::out_of_range);
   EXPECT_TRUE(listFiles().empty());
+}
+
+TEST_F(TimeHistoryCsvTest, ThreadsWritingOneFileLeaveOneOfTheirFilesWhole) {
+  std::vector<TimeHistory> histories;
+  for (size_t channels = 1; channels <= 4; ++channels)
+    histories.push_back(makeHistory(20000, channels));
+  const std::string path = pathOf("run.csv");
+  std::vector<std::thread> threads;
+  for (const TimeHistory& history : histories)
+    threads.emplace_back([&path, &history] { writeTimeHistoryCsv(path, history); });
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(listFiles(), std::vector<std::string>{"run.csv"});
+  const std::string text = test::readText(path);
+  EXPECT_TRUE(std::any_of(histories.begin(), histories.end(), [&](const TimeHistory& history) {
+    return text == formatWithOstream(history);
+  }));
 }
 
 TEST_F(TimeHistoryCsvTest, RefusesANonFiniteValueLeavingTheOldFile) {

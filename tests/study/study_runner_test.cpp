@@ -123,3 +123,30 @@ TEST_F(StudyRunnerTest, TablesHoldTheRunsRmsAfterSettlingAndTheVariationAgainstP
 
 }  // namespace
 }  // namespace railsim
+
+namespace railsim {
+namespace {
+
+// A controlled PSD at half the passive one over bins 10-20: the 5-bin averages put the largest
+// cut (50 %) first at bin 12 and the ratio below 1 from bin 8 to bin 22.
+TEST(EffectiveBand, FindsTheLargestCutAndTheBandAroundIt) {
+  RunSummary passive, controlled;
+  Spectrum p;
+  for (int k = 0; k < 100; ++k) {
+    p.frequency_Hz.push_back(0.25 * k);
+    p.psd.push_back(1.0);
+  }
+  Spectrum c = p;
+  for (int k = 10; k <= 20; ++k) c.psd[k] = 0.5;
+  passive.support_psd = {p, p};
+  controlled.support_psd = {c, c};
+  const EffectiveBand band = findEffectiveBand(passive, controlled);
+  EXPECT_DOUBLE_EQ(band.peak_Hz, 0.25 * 12);
+  EXPECT_NEAR(band.reduction_percent, 50.0, 1e-12);
+  EXPECT_DOUBLE_EQ(band.low_Hz, 0.25 * 8);
+  EXPECT_DOUBLE_EQ(band.high_Hz, 0.25 * 22);
+  EXPECT_EQ(findEffectiveBand(passive, passive).reduction_percent, 0.0);
+}
+
+}  // namespace
+}  // namespace railsim
