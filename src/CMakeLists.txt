@@ -57,6 +57,7 @@ target_link_libraries(railsim_engines PUBLIC railsim_simbody)
 
 # Studies (thesis chapter 5): study files, the runner over worker threads, the tables.
 add_library(railsim_study STATIC
+  study/toml_reader.cpp
   study/study_file.cpp
   study/study_results.cpp
   study/study_runner.cpp

@@ -28,6 +28,7 @@ add_executable(railsim_tests
   io/time_history_csv_test.cpp
   study/study_file_test.cpp
   study/study_runner_test.cpp
+  study/study_calibration_test.cpp
   cli/cli_study_test.cpp
 )
 target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody railsim_engines railsim_study

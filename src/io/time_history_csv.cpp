@@ -180,8 +180,8 @@ class TemporaryFile {
   bool committed_ = false;
 };
 
-// Lines as std::getline splits them (a last line without '\n' counts, an empty one does not),
-// read through one buffer that grows only for a line longer than it.
+// Lines as std::getline splits them (a last line without '\n' counts, nothing after a final '\n'
+// does), read through one buffer that grows only for a line longer than it.
 class LineReader {
  public:
   explicit LineReader(int fd) : fd_(fd), buffer_(kBufferBytes) {}

@@ -12,15 +12,17 @@
 namespace railsim {
 
 // Streams the CSV of `columns` (indices into history.names; empty for all) to `path` through a
-// fixed buffer. Column 0, time_s, comes first whether listed or not; the others in the order
-// given. The file appears whole or not at all: it is written beside `path` and renamed over it.
-// Throws std::runtime_error "<path>: cannot write: <reason>" if the file cannot be written or a
-// value to write is not finite (checked before anything is created), std::out_of_range for a
-// column that does not exist and std::logic_error for a column shorter or longer than time_s.
+// fixed buffer. Column 0, time_s, comes first whether listed or not; the others in the order given
+// (repeats included). The file appears whole or not at all: it is written beside `path` and
+// renamed over it. Throws std::runtime_error "<path>: cannot write: <reason>" if the file cannot
+// be written or a value to write is not finite (checked before anything is created),
+// std::out_of_range for a column that does not exist and std::logic_error for a column shorter or
+// longer than time_s.
 void writeTimeHistoryCsv(const std::string& path, const TimeHistory& history,
                          const std::vector<size_t>& columns = {});
 
-// The same text as a string; non-finite values are written as "nan", "inf", "-inf".
+// The same text as a string; non-finite values are written as the ostream wrote them ("nan",
+// "-nan", "inf", "-inf").
 std::string formatTimeHistoryCsvText(const TimeHistory& history,
                                      const std::vector<size_t>& columns = {});
 

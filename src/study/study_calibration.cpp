@@ -3,62 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
-
-#include <toml++/toml.h>
 
 #include "model/model_error.h"
 #include "model/model_loader.h"
 #include "study/study_file.h"
 #include "study/study_runner.h"
 #include "study/study_tables.h"
+#include "study/toml_reader.h"
 
 namespace railsim {
 namespace {
-
-std::string where(const std::string& path, const toml::node& node, const std::string& key) {
-  return path + ":" + std::to_string(std::max<int>(1, node.source().begin.line)) + ": " + key +
-         ": ";
-}
-
-std::vector<double> readNumbers(const std::string& path, const toml::node* node,
-                                const toml::node& parent, const std::string& key) {
-  if (!node) throw ModelError(where(path, parent, key) + "missing (an array of numbers)");
-  const toml::array* array = node->as_array();
-  if (!array || array->empty())
-    throw ModelError(where(path, *node, key) + "expected a non-empty array of numbers");
-  std::vector<double> values;
-  for (const toml::node& item : *array) {
-    const std::optional<double> v = item.value<double>();
-    if (!item.is_number() || !v || !std::isfinite(*v))
-      throw ModelError(where(path, item, key) + "expected a finite number");
-    values.push_back(*v);
-  }
-  return values;
-}
-
-std::vector<std::string> readStrings(const std::string& path, const toml::node* node,
-                                     const toml::node& parent, const std::string& key) {
-  if (!node) throw ModelError(where(path, parent, key) + "missing (an array of strings)");
-  const toml::array* array = node->as_array();
-  if (!array || array->empty())
-    throw ModelError(where(path, *node, key) + "expected a non-empty array of strings");
-  std::vector<std::string> values;
-  for (const toml::node& item : *array) {
-    if (!item.is_string()) throw ModelError(where(path, item, key) + "expected a string");
-    values.push_back(*item.value<std::string>());
-  }
-  return values;
-}
-
-void checkKeys(const std::string& path, const toml::table& table, const std::string& prefix,
-               const std::set<std::string>& allowed) {
-  for (const auto& [key, node] : table)
-    if (!allowed.count(std::string(key.str())))
-      throw ModelError(where(path, node, prefix + std::string(key.str())) + "unknown key");
-}
 
 double calcMedian(std::vector<double> values) {
   std::sort(values.begin(), values.end());
@@ -80,71 +36,49 @@ StudyDescription selectRuns(const StudyDescription& study, const std::string& la
 }  // namespace
 
 TrackFitRequest loadTrackFit(const std::string& path) {
-  if (std::filesystem::is_directory(path) || !std::ifstream(path))
-    throw ModelError(path + ":0: cannot open the track-fit file");
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw ModelError(path + ":" + std::to_string(e.source().begin.line) + ": " +
-                     std::string(e.description()));
-  }
-  checkKeys(path, root, "", {"spectra", "shortest_m", "longest_m", "columns", "vehicle"});
+  const toml::table root = parseTomlFile(path, "track-fit file");
+  const TableReader reader(path, root, "");
+  reader.checkKeys({"spectra", "shortest_m", "longest_m", "columns", "vehicle"});
   TrackFitRequest request;
   request.path = path;
-  request.spectra = readStrings(path, root.get("spectra"), root, "spectra");
+  request.spectra = reader.getStringArray("spectra");
   for (const std::string& s : request.spectra)
     if (!isRandomTrack(s))
-      throw ModelError(where(path, *root.get("spectra"), "spectra") + "expected one of " +
-                       listTrackSpectra() + ", got \"" + s + "\"");
-  request.shortest_m = readNumbers(path, root.get("shortest_m"), root, "shortest_m");
-  request.longest_m = readNumbers(path, root.get("longest_m"), root, "longest_m");
+      reader.fail(reader.find("spectra"), "spectra",
+                  "expected one of " + listTrackSpectra() + ", got \"" + s + "\"");
+  request.shortest_m = reader.getNumberArray("shortest_m");
+  request.longest_m = reader.getNumberArray("longest_m");
   for (double x : request.shortest_m)
-    if (!(x >= 0.01)) throw ModelError(where(path, root, "shortest_m") + "expected >= 0.01 m");
-  const std::vector<std::string> columns = readStrings(path, root.get("columns"), root, "columns");
-  const toml::array* vehicles = root.get("vehicle") ? root.get("vehicle")->as_array() : nullptr;
-  if (!vehicles || !vehicles->is_array_of_tables())
-    throw ModelError(where(path, root, "vehicle") + "expected [[vehicle]] tables");
-  for (const toml::node& node : *vehicles) {
-    const toml::table& vehicle = *node.as_table();
-    checkKeys(path, vehicle, "vehicle.", {"study", "speed"});
-    const toml::node* study = vehicle.get("study");
-    if (!study || !study->is_string())
-      throw ModelError(where(path, vehicle, "vehicle.study") + "expected a study file name");
+    if (!(x >= 0.01)) reader.fail(reader.find("shortest_m"), "shortest_m", "expected >= 0.01 m");
+  const std::vector<std::string> columns = reader.getStringArray("columns");
+  for (const toml::table* table : reader.getTableArray("vehicle", true)) {
+    const TableReader vehicle(path, *table, "vehicle.");
+    vehicle.checkKeys({"study", "speed"});
     const std::string study_path =
-        (std::filesystem::path(path).parent_path() / *study->value<std::string>())
+        (std::filesystem::path(path).parent_path() / vehicle.getString("study", "", true))
             .lexically_normal()
             .string();
     request.studies.push_back(loadStudy(study_path));
-    const toml::array* speeds = vehicle.get("speed") ? vehicle.get("speed")->as_array() : nullptr;
-    if (!speeds || !speeds->is_array_of_tables())
-      throw ModelError(where(path, vehicle, "vehicle.speed") + "expected [[vehicle.speed]] tables");
-    for (const toml::node& s : *speeds) {
-      const toml::table& row = *s.as_table();
-      checkKeys(path, row, "vehicle.speed.", {"speed_km_h", "displacement", "acceleration"});
+    const StudyDescription& owner = request.studies.back();
+    for (const toml::table* row_table : vehicle.getTableArray("speed", true)) {
+      const TableReader row(path, *row_table, "vehicle.speed.");
+      row.checkKeys({"speed_km_h", "displacement", "acceleration"});
       PassiveReference reference;
       reference.study = request.studies.size() - 1;
       reference.labels = columns;
-      reference.line = static_cast<int>(row.source().begin.line);
-      const std::optional<double> v =
-          row.get("speed_km_h") ? row.get("speed_km_h")->value<double>() : std::nullopt;
-      if (!v || !(*v > 0.0))
-        throw ModelError(where(path, row, "vehicle.speed.speed_km_h") + "expected a speed > 0");
-      reference.speed_m_s = *v / 3.6;
-      const StudyDescription& owner = request.studies.back();
+      reference.line = row.getLine();
+      reference.speed_m_s = row.getNumber("speed_km_h", 0.0, 0.0, 1000.0, false, true) / 3.6;
       bool found = false;
-      for (double speed : owner.speeds_m_s) found |= getSpeedTag(speed) == getSpeedTag(*v / 3.6);
+      for (double v : owner.speeds_m_s) found |= getSpeedTag(v) == getSpeedTag(reference.speed_m_s);
       if (!found)
-        throw ModelError(where(path, row, "vehicle.speed.speed_km_h") + "the study " + owner.path +
-                         " has no run at this speed");
-      reference.displacement =
-          readNumbers(path, row.get("displacement"), row, "vehicle.speed.displacement");
-      reference.acceleration =
-          readNumbers(path, row.get("acceleration"), row, "vehicle.speed.acceleration");
+        row.fail(row.find("speed_km_h"), "speed_km_h",
+                 "the study " + owner.path + " has no run at this speed");
+      reference.displacement = row.getNumberArray("displacement");
+      reference.acceleration = row.getNumberArray("acceleration");
       if (reference.displacement.size() != columns.size() ||
           reference.acceleration.size() != columns.size())
-        throw ModelError(where(path, row, "vehicle.speed") + "expected " +
-                         std::to_string(columns.size()) + " values per row, one per column");
+        row.fail(nullptr, "displacement",
+                 "expected " + std::to_string(columns.size()) + " values, one per column");
       request.references.push_back(std::move(reference));
     }
   }

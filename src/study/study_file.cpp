@@ -6,129 +6,13 @@
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
-
 #include "model/model_error.h"
 #include "study/study_runner.h"
+#include "study/toml_reader.h"
 #include "track/track_spectrum.h"
 
 namespace railsim {
 namespace {
-
-// Reads typed, range-checked values from one TOML table, naming the file, line and key of
-// anything wrong.
-class TableReader {
- public:
-  TableReader(const std::string& path, const toml::table& table, std::string prefix)
-      : path_(path), table_(table), prefix_(std::move(prefix)) {}
-
-  [[noreturn]] void fail(const toml::node* node, const std::string& key,
-                         const std::string& what) const {
-    const auto line = node ? node->source().begin.line : table_.source().begin.line;
-    throw ModelError(path_ + ":" + std::to_string(line > 0 ? line : 1) + ": " + prefix_ + key +
-                     ": " + what);
-  }
-
-  void checkKeys(const std::set<std::string>& allowed) const {
-    for (const auto& [key, node] : table_)
-      if (!allowed.count(std::string(key.str()))) {
-        std::string list;
-        for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
-        fail(&node, std::string(key.str()), "unknown key (expected one of " + list + ")");
-      }
-  }
-
-  bool has(const std::string& key) const { return table_.contains(key); }
-  const toml::node* find(const std::string& key) const { return table_.get(key); }
-
-  std::string getString(const std::string& key, const std::string& fallback,
-                        bool required = false) const {
-    const toml::node* node = find(key);
-    if (!node) {
-      if (required) fail(nullptr, key, "missing (a string)");
-      return fallback;
-    }
-    const std::optional<std::string> value = node->value<std::string>();
-    if (!node->is_string() || !value) fail(node, key, "expected a string");
-    if (value->empty()) fail(node, key, "expected a non-empty string");
-    for (unsigned char c : *value)
-      if (c < 0x20) fail(node, key, "control characters are not allowed");
-    return *value;
-  }
-
-  double toNumber(const toml::node* node, const std::string& key) const {
-    if (!node->is_number()) fail(node, key, "expected a number");
-    const double value = node->value<double>().value_or(std::nan(""));
-    if (!std::isfinite(value)) fail(node, key, "expected a finite number");
-    return value;
-  }
-
-  // A number in (min, max] (open below) or [min, max] when `closed`.
-  double getNumber(const std::string& key, double fallback, double min, double max,
-                   bool closed = false, bool required = false) const {
-    const toml::node* node = find(key);
-    if (!node) {
-      if (required) fail(nullptr, key, "missing (a number)");
-      return fallback;
-    }
-    const double value = toNumber(node, key);
-    if (value > max || value < min || (!closed && value == min))
-      fail(node, key,
-           "expected a number in " + std::string(closed ? "[" : "(") + formatNumber(min) + ", " +
-               formatNumber(max) + "], got " + formatNumber(value));
-    return value;
-  }
-
-  long getInteger(const std::string& key, long fallback, long min, long max) const {
-    const toml::node* node = find(key);
-    if (!node) return fallback;
-    if (!node->is_integer()) fail(node, key, "expected an integer");
-    const long value = static_cast<long>(*node->value<int64_t>());
-    if (value < min || value > max)
-      fail(node, key,
-           "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
-               "], got " + std::to_string(value));
-    return value;
-  }
-
-  // One positive number or an array of them, each in (0, max].
-  std::vector<double> getPositiveList(const std::string& key, double max, bool required) const {
-    const toml::node* node = find(key);
-    if (!node) {
-      if (required) fail(nullptr, key, "missing (a number or an array of numbers)");
-      return {};
-    }
-    std::vector<double> values;
-    const auto add = [&](const toml::node& item) {
-      const double value = toNumber(&item, key);
-      if (!(value > 0.0 && value <= max))
-        fail(&item, key,
-             "expected numbers in (0, " + formatNumber(max) + "], got " + formatNumber(value));
-      values.push_back(value);
-    };
-    if (const toml::array* array = node->as_array()) {
-      if (array->empty()) fail(node, key, "expected at least one number");
-      for (const toml::node& item : *array) add(item);
-    } else {
-      add(*node);
-    }
-    return values;
-  }
-
-  const toml::table* getTable(const std::string& key) const {
-    const toml::node* node = find(key);
-    if (node && !node->is_table()) fail(node, key, "expected a table ([" + key + "])");
-    return node ? node->as_table() : nullptr;
-  }
-
-  int getLine() const { return static_cast<int>(table_.source().begin.line); }
-  const std::string& getPath() const { return path_; }
-
- private:
-  const std::string& path_;
-  const toml::table& table_;
-  std::string prefix_;
-};
 
 std::string resolvePath(const std::string& study_path, const std::string& relative) {
   const std::filesystem::path p(relative);
@@ -205,16 +89,7 @@ void readRun(const TableReader& reader, int entry, std::vector<StudyRun>& runs) 
 }  // namespace
 
 StudyDescription loadStudy(const std::string& path) {
-  if (std::filesystem::is_directory(path))
-    throw ModelError(path + ":0: is a directory, expected a study file (TOML)");
-  if (!std::ifstream(path)) throw ModelError(path + ":0: cannot open the study file");
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw ModelError(path + ":" + std::to_string(e.source().begin.line) + ": " +
-                     std::string(e.description()));
-  }
+  const toml::table root = parseTomlFile(path, "study file");
   const TableReader reader(path, root, "");
   reader.checkKeys({"title", "vehicle", "bending_modes", "engine", "speeds_km_h", "duration_s",
                     "settle_s", "output_interval_s", "accuracy", "substeps", "histories",
