@@ -54,7 +54,9 @@ TrackRequest readTrack(const TableReader& reader, const std::string& study_path)
 }
 
 // One [[run]] entry: one run, or one per K_PC value of a sweep.
-void readRun(const TableReader& reader, int entry, std::vector<StudyRun>& runs) {
+// SampledControl checks these too, in command-line terms; here they name the study's keys.
+void readRun(const TableReader& reader, int entry, double output_interval_s,
+             std::vector<StudyRun>& runs) {
   reader.checkKeys({"label", "controller", "kpc", "sample_time_s", "acceleration_filter_Hz",
                     "time_constant_s", "parameters"});
   ControlRequest request;
@@ -62,11 +64,18 @@ void readRun(const TableReader& reader, int entry, std::vector<StudyRun>& runs) 
   if (request.controller == "passive")
     reader.fail(reader.find("controller"), "controller",
                 "the passive run is always made (it is the reference); list controllers only");
-  request.sample_time_s = reader.getNumber("sample_time_s", request.sample_time_s, 0.0, 1.0);
+  request.sample_time_s = reader.getNumber("sample_time_s", output_interval_s, 0.0, 1.0);
+  const double samples = request.sample_time_s / output_interval_s;
+  if (std::abs(samples - std::round(samples)) > 1e-9 * samples || std::round(samples) < 1)
+    reader.fail(reader.find("sample_time_s"), "sample_time_s",
+                "expected a whole multiple of output_interval_s (" +
+                    formatNumber(output_interval_s) + " s), got " +
+                    formatNumber(request.sample_time_s));
   if (reader.has("acceleration_filter_Hz"))
-    request.acceleration_filter_Hz = reader.getNumber("acceleration_filter_Hz", 1.0, 0.0, 1e6);
+    request.acceleration_filter_Hz =
+        reader.getNumber("acceleration_filter_Hz", 1.0, 0.0, 0.4999 / request.sample_time_s);
   if (reader.has("time_constant_s"))
-    request.time_constant_s = reader.getNumber("time_constant_s", 1.0, 0.0, 100.0);
+    request.time_constant_s = reader.getNumber("time_constant_s", 1.0, 1e-4, 100.0, true);
   if (const toml::table* parameters = reader.getTable("parameters"))
     for (const auto& [key, node] : *parameters) {
       const TableReader p(reader.getPath(), *parameters, "run.parameters.");
@@ -137,13 +146,9 @@ StudyDescription loadStudy(const std::string& path) {
   study.track = readTrack(TableReader(path, *track, "track."), path);
 
   study.runs.push_back({"Passive", std::nullopt, -1, 0});
-  if (const toml::node* runs = reader.find("run")) {
-    const toml::array* array = runs->as_array();
-    if (!array || !array->is_array_of_tables()) reader.fail(runs, "run", "expected [[run]] tables");
-    int entry = 0;
-    for (const toml::node& node : *array)
-      readRun(TableReader(path, *node.as_table(), "run."), entry++, study.runs);
-  }
+  int entry = 0;
+  for (const toml::table* run : reader.getTableArray("run", false))
+    readRun(TableReader(path, *run, "run."), entry++, sim.output_interval_s, study.runs);
   // Each run and speed names its own files.
   std::set<std::string> slugs, tags;
   for (const StudyRun& run : study.runs) {

@@ -128,6 +128,12 @@ TEST_F(StudyFileTest, EachBadFileNamesItsLineAndKey) {
       {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\nlabel = \"a,b\"\n",
        "commas and quotes are not allowed"},
       {head() + "run = 3\n" + track_, ":4: run: expected [[run]] tables"},
+      {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\nsample_time_s = 0.0015\n",
+       ":8: run.sample_time_s: expected a whole multiple of output_interval_s (0.001 s)"},
+      {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\nacceleration_filter_Hz = 600\n",
+       ":8: run.acceleration_filter_Hz: expected a number in (0, 499.9]"},
+      {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\ntime_constant_s = 1e-6\n",
+       ":8: run.time_constant_s: expected a number in [0.0001, 100]"},
   };
   for (const auto& c : cases) {
     const std::string message = loadError(c.text);
