@@ -102,19 +102,30 @@ int runCompareCommand(const std::vector<std::string>& words, std::ostream& out) 
   const Arguments args(words, {"--channels", "--settle"});
   if (args.positional().size() != 2)
     throw UsageError("compare expects PASSIVE.csv and CONTROLLED.csv");
-  const TimeHistory passive = readTimeHistoryCsv(args.positional()[0]);
-  const TimeHistory controlled = readTimeHistoryCsv(args.positional()[1]);
-  if (passive.names != controlled.names)
-    throw ModelError(args.positional()[1] + ":1: its channels differ from " + args.positional()[0]);
+  const std::string &passive_path = args.positional()[0], &controlled_path = args.positional()[1];
+  const TimeHistory passive = readTimeHistoryCsv(passive_path);
+  const TimeHistory controlled = readTimeHistoryCsv(controlled_path);
   const double settle = args.getNumber("--settle", 0.0);
   const size_t first_p = firstAfter(passive, settle), first_c = firstAfter(controlled, settle);
+  // A passive and a controlled run have different channels (the dampers' own, the passive
+  // dampers' forces): compare those they share, or those asked for, which both must have.
+  std::vector<size_t> columns;
+  for (size_t c : selectChannels(args, passive, passive_path)) {
+    const bool shared = controlled.findChannel(passive.names[c]) > 0;
+    if (!shared && args.has("--channels"))
+      throw ModelError(controlled_path + ":1: no channel \"" + passive.names[c] +
+                       "\" in the header");
+    if (shared) columns.push_back(c);
+  }
+  if (columns.empty())
+    throw ModelError(controlled_path + ":1: no channel in common with " + passive_path);
   out << "railsim compare: RMS after " << settle << " s, variation = (rms_P - rms_C) / rms_P\n\n";
   out << std::left << std::setw(30) << "channel" << std::right << std::setw(16) << "rms passive"
       << std::setw(16) << "rms controlled" << std::setw(14) << "variation %"
       << "\n";
-  for (size_t c : selectChannels(args, passive, args.positional()[0])) {
+  for (size_t c : columns) {
     const double p = calcRms(passive.columns[c], first_p),
-                 q = calcRms(controlled.columns[c], first_c);
+                 q = calcRms(controlled.columns[controlled.findChannel(passive.names[c])], first_c);
     out << std::left << std::setw(30) << passive.names[c] << std::right << std::setprecision(6)
         << std::setw(16) << p << std::setw(16) << q << std::setw(14) << std::setprecision(4)
         << (p > 0 ? calcVariationPercent(p, q) : 0.0) << "\n";

@@ -242,6 +242,23 @@ TEST_F(CliTest, PsdAndCompareReadARun) {
   const RunResult same = run("compare " + run_csv + " " + run_csv + " --channels carbody.z");
   ASSERT_EQ(same.status, 0) << same.err;
   EXPECT_NE(same.out.find(" 0\n"), std::string::npos);  // no variation against itself
+  // Against a controlled run: the channels both have, the dampers' own left out.
+  const std::string controlled_csv = (dir_ / "controlled.csv").string();
+  ASSERT_EQ(run("simulate " + test::sourcePath("models/config1.urdf") +
+                " --track harmonic --wavelength 10.86 --duration 4 --controller skyhook --csv " +
+                controlled_csv)
+                .status,
+            0);
+  const RunResult both = run("compare " + run_csv + " " + controlled_csv + " --settle 1");
+  ASSERT_EQ(both.status, 0) << both.err;
+  EXPECT_NE(both.out.find("carbody.G1.acc"), std::string::npos);
+  EXPECT_EQ(both.out.find("primary_11.damper_force"), std::string::npos);
+  EXPECT_EQ(both.out.find("damper_11.u_F"), std::string::npos);
+  EXPECT_EQ(run("compare " + run_csv + " " + controlled_csv + " --channels damper_11.u_F").status,
+            2);
+  EXPECT_EQ(run("compare " + run_csv + " " + controlled_csv + " --channels primary_11.damper_force")
+                .status,
+            2);
   EXPECT_EQ(run("psd " + run_csv + " --channels nowhere").status, 2);
   EXPECT_EQ(run("psd " + run_csv + " --segment 100000").status, 2);
   EXPECT_EQ(run("psd " + psd).status, 2);  // not a time history
