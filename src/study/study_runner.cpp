@@ -89,7 +89,10 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
   std::atomic<bool> failed{false};
   std::mutex progress_mutex;
   const auto work = [&]() {
-    for (int job; !failed && (job = next++) < total;) {
+    // Controlled runs first (they take longer than the passive ones, which are first in the
+    // list), so that the workers finish together; each pair's result has its own slot.
+    for (int taken; !failed && (taken = next++) < total;) {
+      const int job = total - 1 - taken;
       const size_t r = job / n_speeds, s = job % n_speeds;
       try {
         const StudyRun& run = study.runs[r];

@@ -27,9 +27,10 @@ std::string getRunSlug(const StudyRun& run);
 // "80kmh", "80.5kmh": the speed in km/h to 0.1 km/h.
 std::string getSpeedTag(double speed_m_s);
 
-// controls[r] is the resolved control of study.runs[r] (nullopt for the passive run). Throws the
-// first failed pair's error (in (run, speed) order) after every worker has stopped:
-// std::runtime_error naming the run and speed, ControllerRunError or SimulationError.
+// controls[r] is the resolved control of study.runs[r] (nullopt for the passive run). After a
+// failure no new pair starts; once every worker has stopped, the error of the first failed pair
+// in (run, speed) order is thrown, SimulationError and ControllerRunError with the run and speed
+// in front of their message, anything else as it was.
 StudyResults runStudy(const StudyDescription& study, const VehicleDescription& vehicle,
                       const std::vector<std::optional<ControlOptions>>& controls,
                       const StudyRunOptions& options);
