@@ -1,7 +1,6 @@
 // A time history as CSV: the notes as "# " lines, a header of channel names starting with time_s,
 // then one line of numbers per sample, each as an ostream with precision(10) writes it (printf's
-// "%.10g"). One formatter writes files, formats strings (formatTimeHistoryCsv in
-// run/time_history.h) and is what the reader reads.
+// "%.10g"). One formatter writes files and formats strings, and the reader reads what it writes.
 #pragma once
 
 #include <string>

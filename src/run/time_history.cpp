@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "io/time_history_csv.h"
-
 namespace railsim {
 
 int TimeHistory::findChannel(const std::string& name) const {
@@ -17,11 +15,6 @@ void TimeHistory::appendSample(const std::vector<double>& values) {
     throw std::logic_error("sample size does not match the channels");
   if (columns.size() != names.size()) columns.resize(names.size());
   for (size_t c = 0; c < values.size(); ++c) columns[c].push_back(values[c]);
-}
-
-// The text is io's, so that strings and files are formatted by the same code.
-std::string formatTimeHistoryCsv(const TimeHistory& history) {
-  return formatTimeHistoryCsvText(history);
 }
 
 }  // namespace railsim

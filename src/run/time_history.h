@@ -19,7 +19,4 @@ struct TimeHistory {
   void appendSample(const std::vector<double>& values);
 };
 
-// The notes as "# " lines, the header line of names, then one line per sample.
-std::string formatTimeHistoryCsv(const TimeHistory& history);
-
 }  // namespace railsim

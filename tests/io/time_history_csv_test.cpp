@@ -161,7 +161,7 @@ TEST_F(TimeHistoryCsvTest, NumbersAreTheOstreamsToTheByte) {
 
   const std::string expected = formatWithOstream(history);
   const std::vector<std::string> expected_lines = splitLines(expected);
-  const std::vector<std::string> lines = splitLines(formatTimeHistoryCsv(history));
+  const std::vector<std::string> lines = splitLines(formatTimeHistoryCsvText(history));
   ASSERT_EQ(lines.size(), expected_lines.size());
   int mismatches = 0;
   for (size_t k = 0; k < lines.size() && mismatches < 10; ++k)
@@ -182,7 +182,7 @@ TEST_F(TimeHistoryCsvTest, StringsKeepWritingNonFiniteValuesAsTheOstreamDid) {
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (double x : {nan, -nan, inf, -inf}) history.appendSample({0.0, x});
-  EXPECT_EQ(formatTimeHistoryCsv(history), formatWithOstream(history));
+  EXPECT_EQ(formatTimeHistoryCsvText(history), formatWithOstream(history));
 }
 
 TEST_F(TimeHistoryCsvTest, WrittenFileReadsBackTo10Digits) {
@@ -191,7 +191,7 @@ TEST_F(TimeHistoryCsvTest, WrittenFileReadsBackTo10Digits) {
   const std::string path = pathOf("run.csv");
   writeTimeHistoryCsv(path, history);
   EXPECT_EQ(listFiles(), std::vector<std::string>{"run.csv"});
-  EXPECT_TRUE(test::readText(path) == formatTimeHistoryCsv(history));
+  EXPECT_TRUE(test::readText(path) == formatTimeHistoryCsvText(history));
 
   const TimeHistory back = readTimeHistoryCsv(path);
   EXPECT_EQ(back.notes, history.notes);
