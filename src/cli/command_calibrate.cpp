@@ -76,14 +76,19 @@ int calibrateKpc(const Arguments& args, std::ostream& out) {
     fit = fitKpc(study, vehicle, args.get("--run"), target, getJobs(args));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--run: ") + e.what());
+  } catch (const SimulationError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // the ratio is out of reach
+    throw UsageError(std::string("--ratio: ") + e.what());
   }
   out << "railsim calibrate kpc " << study.path << ": run \"" << args.get("--run")
       << "\", mean damper force RMS over " << study.speeds_m_s.size()
-      << " speeds / the passive damper's = " << formatNumber(target) << "\n\n    K_PC   ratio\n";
+      << " speeds / the passive damper's = " << formatNumber(target)
+      << "\n\n      K_PC     ratio\n";
   for (const auto& [kpc, ratio] : fit.iterations)
-    out << format("%8.4f", kpc) << format("%8.4f", ratio) << "\n";
-  out << "\nK_PC = " << format("%.4f", fit.kpc) << " gives a force ratio of "
-      << format("%.4f", fit.force_ratio) << "\n";
+    out << format("%10.6g", kpc) << format("%10.6g", ratio) << "\n";
+  out << "\nK_PC = " << format("%.6g", fit.kpc) << " gives a force ratio of "
+      << format("%.6g", fit.force_ratio) << "\n";
   return 0;
 }
 

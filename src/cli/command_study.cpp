@@ -1,8 +1,13 @@
 // railsim study STUDY_FILE [--engine E] [--jobs N] [--out DIR]: the thesis's chapter-5 study
 // from one file (study/study_file.h), its tables on stdout and its CSVs in DIR.
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
@@ -42,8 +47,20 @@ std::vector<std::optional<ControlOptions>> resolveControls(const StudyDescriptio
   return controls;
 }
 
-// A directory for this run's files inside `out`, removed with whatever is left in it unless
-// commit() moved its files into `out`.
+// The names a study writes into --out (tables.txt, rms.csv, ..., psd_*.csv, history_*.csv).
+bool isStudyOutputName(const std::string& name) {
+  const auto ends = [&](const char* tail) {
+    return name.size() >= std::strlen(tail) &&
+           name.compare(name.size() - std::strlen(tail), std::string::npos, tail) == 0;
+  };
+  return name == "tables.txt" || name == "rms.csv" || name == "forces.csv" || name == "bands.csv" ||
+         name == "sweep.csv" ||
+         ((name.rfind("psd_", 0) == 0 || name.rfind("history_", 0) == 0) && ends(".csv"));
+}
+
+// A directory for this run's files inside `out`, removed with whatever is left in it (and `out`
+// and its parents, if this run made them and they are empty) unless commit() moved its files
+// into `out`.
 class StagingDirectory {
  public:
   StagingDirectory(const fs::path& out, std::vector<fs::path> inputs)
@@ -51,17 +68,27 @@ class StagingDirectory {
     std::error_code error;
     if (fs::exists(out_) && !fs::is_directory(out_))
       throw UsageError("--out " + out_.string() + " exists and is not a directory");
-    created_ = !fs::exists(out_);
+    // Refuse before running, not after: an input that a result would replace.
+    for (const fs::path& input : inputs_)
+      if (fs::exists(out_) && fs::equivalent(fs::absolute(input).parent_path(), out_, error) &&
+          isStudyOutputName(input.filename().string()))
+        throw UsageError("--out " + out_.string() + ": a result would replace the input " +
+                         input.string() + "; choose another directory");
+    for (fs::path p = fs::absolute(out_).lexically_normal(); !p.empty() && !fs::exists(p);
+         p = p.parent_path())
+      created_.push_back(p);  // innermost first
     fs::create_directories(out_, error);
     if (error) throw UsageError("--out " + out_.string() + ": " + error.message());
-    path_ = out_ / (".railsim-study." + std::to_string(::getpid()));
-    fs::create_directory(path_, error);
-    if (error) throw UsageError("--out " + out_.string() + ": " + error.message());
+    std::string pattern = (out_ / ".railsim-study.XXXXXX").string();
+    if (!::mkdtemp(pattern.data()))
+      throw UsageError("--out " + out_.string() + ": " + std::strerror(errno));
+    path_ = pattern;
   }
   ~StagingDirectory() {
     std::error_code ignored;
     fs::remove_all(path_, ignored);
-    if (created_ && !committed_) fs::remove(out_, ignored);  // only if empty
+    if (!committed_)
+      for (const fs::path& p : created_) fs::remove(p, ignored);  // only if empty
   }
   const fs::path& getPath() const { return path_; }
 
@@ -82,7 +109,13 @@ class StagingDirectory {
         throw UsageError("--out " + out_.string() + ": " + name.string() +
                          " exists and is not a regular file");
     }
-    for (const fs::path& name : files) fs::rename(path_ / name, out_ / name);
+    for (const fs::path& name : files) {
+      std::error_code error;
+      fs::rename(path_ / name, out_ / name, error);
+      if (error)
+        throw std::runtime_error("--out " + out_.string() + ": cannot move " + name.string() +
+                                 " into place: " + error.message());
+    }
     committed_ = true;
     return files;
   }
@@ -90,7 +123,41 @@ class StagingDirectory {
  private:
   fs::path out_, path_;
   std::vector<fs::path> inputs_;
-  bool created_ = false, committed_ = false;
+  std::vector<fs::path> created_;
+  bool committed_ = false;
+};
+
+// SIGINT and SIGTERM while a study runs: no new pair starts, the study stops with its staging
+// directory removed, and the signal is raised again (the usual exit status); a second signal
+// ends the process at once.
+std::atomic<int> g_signal{0};
+
+extern "C" void onSignal(int signal) {
+  g_signal = signal;
+  const char message[] = "\nrailsim: interrupted; stopping after the runs in progress\n";
+  if (::write(STDERR_FILENO, message, sizeof message - 1) < 0) {
+  }
+}
+
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = onSignal;
+    action.sa_flags = SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 // "[#########-----------]  9/16 runs, 12 s left" on one terminal line.
@@ -104,9 +171,7 @@ void showProgress(int done, int total, double elapsed_s) {
   std::fflush(stderr);
 }
 
-}  // namespace
-
-int runStudyCommand(const std::vector<std::string>& words, std::ostream& out) {
+int runStudy(const std::vector<std::string>& words, std::ostream& out) {
   const Arguments args(words, {"--engine", "--jobs", "--out"});
   if (args.positional().size() != 1) throw UsageError("study expects one STUDY_FILE");
   StudyDescription study = loadStudy(args.positional()[0]);
@@ -123,9 +188,12 @@ int runStudyCommand(const std::vector<std::string>& words, std::ostream& out) {
   const fs::path out_dir = args.get("--out", fs::path(study.path).stem().string() + "_results");
   std::vector<fs::path> inputs = {study.path, study.vehicle_path};
   if (isMeasuredTrack(study.track.track)) inputs.emplace_back(study.track.track);
+  const InterruptGuard interrupts;
+  options.cancel = &g_signal;
   StagingDirectory staging(out_dir, inputs);
   if (study.histories != HistoryOutput::kNone) options.history_dir = staging.getPath().string();
-  if (::isatty(STDERR_FILENO)) {
+  const bool terminal = ::isatty(STDERR_FILENO);
+  if (terminal) {
     const auto start = std::chrono::steady_clock::now();
     options.progress = [start](int done, int total) {
       showProgress(done, total,
@@ -133,7 +201,13 @@ int runStudyCommand(const std::vector<std::string>& words, std::ostream& out) {
     };
   }
 
-  const StudyResults results = runStudy(study, vehicle, controls, options);
+  StudyResults results;
+  try {
+    results = runStudy(study, vehicle, controls, options);
+  } catch (...) {
+    if (terminal) std::fprintf(stderr, "\n");  // off the progress bar's line
+    throw;
+  }
   const auto write_start = std::chrono::steady_clock::now();
   const std::string tables = formatStudyTables(results);
   writeFileAtomically((staging.getPath() / "tables.txt").string(), tables);
@@ -157,6 +231,18 @@ int runStudyCommand(const std::vector<std::string>& words, std::ostream& out) {
       << "the runs: simulation " << simulation_s << " s, writing histories " << histories_s
       << " s, tables and spectra " << tables_s << " s\n";
   return 0;
+}
+
+}  // namespace
+
+int runStudyCommand(const std::vector<std::string>& words, std::ostream& out) {
+  try {
+    return runStudy(words, out);
+  } catch (const StudyInterrupted& e) {  // everything is cleaned up by now
+    ::signal(e.getSignal(), SIG_DFL);
+    ::raise(e.getSignal());
+    return 128 + e.getSignal();
+  }
 }
 
 }  // namespace railsim

@@ -22,13 +22,30 @@ double calcMedian(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-// A copy of `study` that makes the passive run and the runs labelled `label` only (all runs for
-// an empty label), and writes nothing.
+size_t findSpeed(const StudyDescription& study, double speed_m_s) {
+  for (size_t s = 0; s < study.speeds_m_s.size(); ++s)
+    if (getSpeedTag(study.speeds_m_s[s]) == getSpeedTag(speed_m_s)) return s;
+  throw std::logic_error("the study has no run at " + getSpeedTag(speed_m_s));
+}
+
+size_t findQuantity(const std::vector<StudyQuantity>& quantities, const std::string& label,
+                    const std::string& path, int line) {
+  std::string known;
+  for (size_t q = 0; q < quantities.size(); ++q) {
+    if (quantities[q].label == label) return q;
+    known += (known.empty() ? "" : ", ") + quantities[q].label;
+  }
+  throw ModelError(path + ":" + std::to_string(line) + ": columns: \"" + label +
+                   "\" is not a quantity of this vehicle (" + known + ")");
+}
+
+// A copy of `study` that makes the passive run and the runs labelled `label` only, and writes
+// nothing.
 StudyDescription selectRuns(const StudyDescription& study, const std::string& label) {
   StudyDescription copy = study;
   copy.runs.clear();
   for (const StudyRun& run : study.runs)
-    if (!run.control || label == "*" || run.label == label) copy.runs.push_back(run);
+    if (!run.control || run.label == label) copy.runs.push_back(run);
   copy.histories = HistoryOutput::kNone;
   return copy;
 }
@@ -105,10 +122,11 @@ std::vector<TrackFitCandidate> fitTrack(const TrackFitRequest& request, int jobs
           track.scale = 1.0;
           tracks.push_back(track);
         }
+  if (tracks.empty())
+    throw ModelError(request.path + ":1: shortest_m: no value is below any of longest_m");
   std::vector<TrackFitCandidate> candidates;
   int done = 0;
   for (const TrackRequest& track : tracks) {
-    // Our passive RMS at scale 1, per reference.
     TrackFitCandidate candidate;
     candidate.track = track;
     std::vector<StudyResults> results;
@@ -119,23 +137,23 @@ std::vector<TrackFitCandidate> fitTrack(const TrackFitRequest& request, int jobs
       options.jobs = jobs;
       results.push_back(runStudy(study, vehicles[s], {std::nullopt}, options));
     }
-    std::vector<double> logs;  // ln(thesis / ours), per cell used
-    const auto visit = [&](const auto& use) {
-      for (const PassiveReference& ref : request.references) {
-        const StudyResults& r = results[ref.study];
-        size_t speed = 0;
-        while (getSpeedTag(r.study.speeds_m_s[speed]) != getSpeedTag(ref.speed_m_s)) ++speed;
-        const RunSummary& ours = r.runs[0][speed];
-        for (size_t i = 0; i < ref.labels.size(); ++i)
-          for (size_t q = 0; q < r.quantities.size(); ++q)
-            if (r.quantities[q].label == ref.labels[i]) {
-              if (ref.displacement[i] > 0.0) use(ref.displacement[i], ours.displacement_rms[q]);
-              if (ref.acceleration[i] > 0.0) use(ref.acceleration[i], ours.acceleration_rms[q]);
-            }
+    // Ours at scale 1, per reference and column; ln(thesis / ours) of every cell used.
+    std::vector<double> logs;
+    for (const PassiveReference& ref : request.references) {
+      const StudyResults& r = results[ref.study];
+      const RunSummary& ours = r.runs[0][findSpeed(r.study, ref.speed_m_s)];
+      std::vector<double> d, a;
+      for (size_t i = 0; i < ref.labels.size(); ++i) {
+        const size_t q = findQuantity(r.quantities, ref.labels[i], request.path, ref.line);
+        d.push_back(ours.displacement_rms[q]);
+        a.push_back(ours.acceleration_rms[q]);
+        if (ref.displacement[i] > 0.0) logs.push_back(std::log(ref.displacement[i] / d.back()));
+        if (ref.acceleration[i] > 0.0) logs.push_back(std::log(ref.acceleration[i] / a.back()));
       }
-    };
-    visit([&](double thesis, double mine) { logs.push_back(std::log(thesis / mine)); });
-    if (logs.empty()) throw ModelError(request.path + ":1: no cell of the tables matches a column");
+      candidate.displacement.push_back(d);
+      candidate.acceleration.push_back(a);
+    }
+    if (logs.empty()) throw ModelError(request.path + ":1: every cell of the rows is left out");
     const double log_scale = calcMedian(logs), scale = std::exp(log_scale);
     std::vector<double> deviations;
     double square_sum = 0.0;
@@ -146,20 +164,9 @@ std::vector<TrackFitCandidate> fitTrack(const TrackFitRequest& request, int jobs
     candidate.residual = calcMedian(deviations);
     candidate.rms_residual = std::sqrt(square_sum / logs.size());
     candidate.track.scale = scale;
-    for (const PassiveReference& ref : request.references) {
-      const StudyResults& r = results[ref.study];
-      size_t speed = 0;
-      while (getSpeedTag(r.study.speeds_m_s[speed]) != getSpeedTag(ref.speed_m_s)) ++speed;
-      std::vector<double> d, a;
-      for (const std::string& label : ref.labels)
-        for (size_t q = 0; q < r.quantities.size(); ++q)
-          if (r.quantities[q].label == label) {
-            d.push_back(scale * r.runs[0][speed].displacement_rms[q]);
-            a.push_back(scale * r.runs[0][speed].acceleration_rms[q]);
-          }
-      candidate.displacement.push_back(d);
-      candidate.acceleration.push_back(a);
-    }
+    for (auto* rows : {&candidate.displacement, &candidate.acceleration})
+      for (std::vector<double>& row : *rows)
+        for (double& x : row) x *= scale;
     candidates.push_back(std::move(candidate));
     if (progress) progress(++done, static_cast<int>(tracks.size()));
   }
@@ -216,7 +223,8 @@ KpcFit fitKpc(const StudyDescription& study, const VehicleDescription& vehicle,
   }
   // Illinois false position inside the bracket.
   for (int k = 0; k < 40; ++k) {
-    const double x = x1 - g1 * (x1 - x0) / (g1 - g0), gx = g(x);
+    // The secant point, or the middle when the two values are equal.
+    const double x = g1 != g0 ? x1 - g1 * (x1 - x0) / (g1 - g0) : 0.5 * (x0 + x1), gx = g(x);
     if (std::abs(gx) < kTolerance) return done(x);
     if (gx * g1 < 0.0)
       x0 = x1, g0 = g1;

@@ -100,9 +100,13 @@ RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuant
     summary.displacement_rms.push_back(q.factor * calcFiniteRms(history, q.channel, first));
     summary.acceleration_rms.push_back(calcFiniteRms(history, q.acceleration_channel, first));
   }
-  for (const DamperChannels& d : dampers)
-    summary.damper_force_rms.push_back(
-        calcFiniteRms(history, controlled ? d.controlled : d.passive, first));
+  // A passive element without damping has no damper_force channel: its damper force is 0.
+  for (const DamperChannels& d : dampers) {
+    const std::string& channel = controlled ? d.controlled : d.passive;
+    summary.damper_force_rms.push_back(controlled || history.findChannel(channel) > 0
+                                           ? calcFiniteRms(history, channel, first)
+                                           : 0.0);
+  }
   const double rate = 1.0 / study.simulation.output_interval_s;
   WelchOptions welch;
   welch.segment_length = std::min(study.psd_segment, time.size() - first);

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "io/time_history_csv.h"
+#include "model/model_error.h"
 #include "run/engine.h"
 
 namespace railsim {
@@ -85,13 +86,15 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
 
   const int total = static_cast<int>(n_runs * n_speeds);
   std::vector<std::exception_ptr> errors(total);
-  std::atomic<int> next{0}, done{0};
+  std::atomic<int> next{0};
+  int done = 0;  // under progress_mutex
   std::atomic<bool> failed{false};
   std::mutex progress_mutex;
   const auto work = [&]() {
     // Controlled runs first (they take longer than the passive ones, which are first in the
     // list), so that the workers finish together; each pair's result has its own slot.
-    for (int taken; !failed && (taken = next++) < total;) {
+    const auto stop = [&] { return failed || (options.cancel && *options.cancel != 0); };
+    for (int taken; !stop() && (taken = next++) < total;) {
       const int job = total - 1 - taken;
       const size_t r = job / n_speeds, s = job % n_speeds;
       try {
@@ -124,10 +127,9 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
         errors[job] = std::current_exception();
         failed = true;
       }
-      const int finished = ++done;
       if (options.progress) {
         const std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(finished, total);
+        options.progress(++done, total);
       }
     }
   };
@@ -136,19 +138,30 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
   for (int w = 1; w < workers; ++w) threads.emplace_back(work);
   work();
   for (std::thread& t : threads) t.join();
+  if (options.cancel && *options.cancel != 0) throw StudyInterrupted(*options.cancel);
   for (int job = 0; job < total; ++job)
     if (errors[job]) {
       const StudyRun& run = study.runs[job / n_speeds];
       const std::string where =
           "run \"" + run.label + "\" at " + getSpeedTag(study.speeds_m_s[job % n_speeds]) + ": ";
+      // Bad input found only when the run starts names the study file's line, as the reader does.
+      const std::string line =
+          study.path + ":" + std::to_string(std::max(1, run.line)) + ": " + where;
       try {
         std::rethrow_exception(errors[job]);
       } catch (const SimulationError& e) {
         throw SimulationError(where + e.what());
       } catch (const ControllerRunError& e) {
         throw ControllerRunError(where + e.what());
+      } catch (const ControllerSetupError& e) {
+        throw ControllerSetupError(line + e.what());
+      } catch (const std::invalid_argument& e) {
+        throw ModelError(line + e.what());
+      } catch (const ModelError&) {
+        throw;  // names its own file and line
+      } catch (const std::exception& e) {
+        throw std::runtime_error(where + e.what());
       }
-      // anything else (bad input found late, a write that failed) keeps its own type and text
     }
   results.wall_s = getSeconds(start);
   return results;

@@ -3,8 +3,10 @@
 // workers there are or in which order they finish.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,19 @@ struct StudyRunOptions {
   std::string history_dir;
   // Called after each finished pair with (done, total), from one worker at a time.
   std::function<void(int, int)> progress;
+  // When it holds a non-zero value (a signal number), no new pair starts and runStudy throws
+  // StudyInterrupted once the pairs in progress are done.
+  const std::atomic<int>* cancel = nullptr;
+};
+
+class StudyInterrupted : public std::runtime_error {
+ public:
+  explicit StudyInterrupted(int signal)
+      : std::runtime_error("interrupted by signal " + std::to_string(signal)), signal_(signal) {}
+  int getSignal() const { return signal_; }
+
+ private:
+  int signal_;
 };
 
 // "history_<run slug>_<speed>.csv"; see getRunSlug and getSpeedTag.

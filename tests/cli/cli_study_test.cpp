@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -97,13 +98,30 @@ TEST_F(CliStudyTest, AFailingRunLeavesNothingBehind) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(CliStudyTest, SigtermStopsTheStudyAndLeavesNothing) {
+  // Simbody pairs of 20 s take seconds each: the signal comes while the first ones run.
+  const fs::path study = dir_ / "long.toml";
+  std::ofstream(study) << "vehicle = \"" << test::sourcePath("models/config1.urdf")
+                       << "\"\nspeeds_km_h = [80, 130, 180, 230]\nduration_s = 20\n"
+                          "engine = \"simbody\"\n[track]\nspectrum = \"ore-b176-low\"\n";
+  const fs::path out = dir_ / "new" / "out", status = dir_ / "status";
+  const std::string command = std::string(RAILSIM_EXECUTABLE) + " study " + study.string() +
+                              " --out " + out.string() + " >/dev/null 2>" +
+                              (dir_ / "err").string() + " & pid=$!; sleep 1; kill -TERM $pid; " +
+                              "wait $pid; echo $? >" + status.string();
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(test::readText(status.string()), "143\n");  // 128 + SIGTERM
+  EXPECT_NE(test::readText((dir_ / "err").string()).find("interrupted"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "new"));  // nor the directories it made
+}
+
 TEST_F(CliStudyTest, NeverReplacesAnInput) {
   // A study file that happens to be called like one of the outputs, in the output directory.
   const std::string study = writeStudy("rms.csv", "");
   const std::string before = test::readText(study);
   const test::RunResult r = run("study " + study + " --out " + dir_.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("would replace the input"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a result would replace the input"), std::string::npos) << r.err;
   EXPECT_EQ(test::readText(study), before);
   EXPECT_FALSE(fs::exists(dir_ / "tables.txt"));
   // --out naming a file.
