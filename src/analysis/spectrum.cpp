@@ -94,7 +94,11 @@ double calcRms(const std::vector<double>& signal, size_t first) {
 }
 
 double calcVariationPercent(double rms_passive, double rms_controlled) {
-  return 100.0 * (rms_passive - rms_controlled) / rms_passive;
+  return rms_passive > 0.0 ? 100.0 * (rms_passive - rms_controlled) / rms_passive : 0.0;
+}
+
+size_t findFirstSampleAt(const std::vector<double>& time_s, double settle_s) {
+  return std::lower_bound(time_s.begin(), time_s.end(), settle_s - 1e-9) - time_s.begin();
 }
 
 }  // namespace railsim

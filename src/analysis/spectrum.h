@@ -34,7 +34,11 @@ size_t findPsdPeak(const Spectrum& spectrum);
 // Root mean square of signal[first..].
 double calcRms(const std::vector<double>& signal, size_t first = 0);
 
-// The thesis's variation in percent: 100 (rms_passive - rms_controlled) / rms_passive.
+// The thesis's variation in percent: 100 (rms_passive - rms_controlled) / rms_passive; 0 when
+// rms_passive is 0 (nothing to vary).
 double calcVariationPercent(double rms_passive, double rms_controlled);
+
+// Index of the first sample at or after the settling time (1 ns tolerance); time_s ascending.
+size_t findFirstSampleAt(const std::vector<double>& time_s, double settle_s);
 
 }  // namespace railsim

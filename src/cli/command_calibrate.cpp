@@ -21,11 +21,6 @@ std::string format(const char* pattern, double value) {
   return text;
 }
 
-int getJobs(const Arguments& args) {
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return args.getInt("--jobs", cores, 1, 1024);
-}
-
 int calibrateTrack(const Arguments& args, std::ostream& out) {
   const TrackFitRequest request = loadTrackFit(args.positional()[1]);
   const std::vector<TrackFitCandidate> candidates = fitTrack(request, getJobs(args), nullptr);

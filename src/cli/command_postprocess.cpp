@@ -36,8 +36,7 @@ std::vector<size_t> selectChannels(const Arguments& args, const TimeHistory& his
 
 // Index of the first sample at or after the settling time.
 size_t firstAfter(const TimeHistory& history, double settle_s) {
-  size_t k = 0;
-  while (k < history.getNumSamples() && history.columns[0][k] < settle_s - 1e-12) ++k;
+  const size_t k = findFirstSampleAt(history.columns[0], settle_s);
   if (k + 2 > history.getNumSamples()) throw UsageError("--settle leaves fewer than two samples");
   return k;
 }
@@ -128,7 +127,7 @@ int runCompareCommand(const std::vector<std::string>& words, std::ostream& out) 
                  q = calcRms(controlled.columns[controlled.findChannel(passive.names[c])], first_c);
     out << std::left << std::setw(30) << passive.names[c] << std::right << std::setprecision(6)
         << std::setw(16) << p << std::setw(16) << q << std::setw(14) << std::setprecision(4)
-        << (p > 0 ? calcVariationPercent(p, q) : 0.0) << "\n";
+        << calcVariationPercent(p, q) << "\n";
   }
   return 0;
 }

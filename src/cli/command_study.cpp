@@ -176,9 +176,8 @@ int runStudy(const std::vector<std::string>& words, std::ostream& out) {
   if (args.positional().size() != 1) throw UsageError("study expects one STUDY_FILE");
   StudyDescription study = loadStudy(args.positional()[0]);
   if (args.has("--engine")) study.engine = getEngine(args);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   StudyRunOptions options;
-  options.jobs = args.getInt("--jobs", cores, 1, 1024);
+  options.jobs = getJobs(args);
 
   LoadOptions load;
   load.bending_modes = study.bending_modes;

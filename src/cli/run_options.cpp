@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <thread>
 
 namespace railsim {
 namespace {
@@ -32,6 +33,11 @@ std::map<std::string, double> getParameters(const Arguments& args) {
 }
 
 }  // namespace
+
+int getJobs(const Arguments& args) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return args.getInt("--jobs", cores, 1, 1024);
+}
 
 EngineKind getEngine(const Arguments& args) {
   try {

@@ -19,6 +19,9 @@
 
 namespace railsim {
 
+// --jobs N (default: every core), for the commands that run several simulations at once.
+int getJobs(const Arguments& args);
+
 // --engine statespace|simbody (default statespace); throws UsageError otherwise.
 EngineKind getEngine(const Arguments& args);
 

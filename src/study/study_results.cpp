@@ -92,8 +92,7 @@ RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuant
                         const std::vector<DamperChannels>& dampers, bool controlled,
                         const StudyDescription& study) {
   const std::vector<double>& time = history.columns[0];
-  const size_t first =
-      std::lower_bound(time.begin(), time.end(), study.settle_s - 1e-9) - time.begin();
+  const size_t first = findFirstSampleAt(time, study.settle_s);
   RunSummary summary;
   summary.notes = history.notes;
   for (const StudyQuantity& q : quantities) {

@@ -25,10 +25,6 @@ std::string pad(const std::string& text, int width, bool left = false) {
   return left ? text + space : space + text;
 }
 
-// Variation % against the passive value; 0 when the passive value is 0 (nothing to vary).
-double variation(double passive, double run) {
-  return passive > 0.0 ? calcVariationPercent(passive, run) : 0.0;
-}
 
 double meanOverSpeeds(const StudyResults& results, size_t run) {
   double sum = 0.0;
@@ -53,7 +49,7 @@ void printBlock(std::ostream& out, const StudyResults& results, size_t speed, bo
     if (r == 0) continue;
     out << pad("  variation [%]", kLabelWidth, true);
     for (size_t i = 0; i < q.size(); ++i)
-      out << pad(formatCell(variation(values(0)[i], values(r)[i]), "%.2f"), kCellWidth);
+      out << pad(formatCell(calcVariationPercent(values(0)[i], values(r)[i]), "%.2f"), kCellWidth);
     out << "\n";
   }
 }
@@ -88,7 +84,7 @@ std::map<int, std::vector<size_t>> findSweeps(const StudyResults& results) {
 double meanAccelerationVariation(const StudyResults& results, size_t run, size_t quantity) {
   double sum = 0.0;
   for (size_t s = 0; s < results.runs[run].size(); ++s)
-    sum += variation(results.runs[0][s].acceleration_rms[quantity],
+    sum += calcVariationPercent(results.runs[0][s].acceleration_rms[quantity],
                      results.runs[run][s].acceleration_rms[quantity]);
   return sum / results.runs[run].size();
 }
@@ -211,7 +207,7 @@ std::vector<std::pair<std::string, std::string>> formatStudyCsvFiles(const Study
               << (acc ? q.acceleration_channel : q.channel) << ","
               << (acc ? "acceleration" : "displacement") << ","
               << (acc ? q.acceleration_unit : q.unit) << "," << formatCell(mine[i], "%.10g") << ","
-              << formatCell(variation(passive[i], mine[i]), "%.10g") << "\n";
+              << formatCell(calcVariationPercent(passive[i], mine[i]), "%.10g") << "\n";
         }
   files.emplace_back("rms.csv", rms.str());
 

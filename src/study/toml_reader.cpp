@@ -147,7 +147,8 @@ std::vector<const toml::table*> TableReader::getTableArray(const std::string& ke
     return {};
   }
   const toml::array* array = node->as_array();
-  if (!array || !array->is_array_of_tables()) fail(node, key, "expected [[" + key + "]] tables");
+  if (!array || (!array->empty() && !array->is_array_of_tables()))
+    fail(node, key, "expected [[" + key + "]] tables");
   std::vector<const toml::table*> tables;
   for (const toml::node& item : *array) tables.push_back(item.as_table());
   return tables;

@@ -73,6 +73,9 @@ TrackInput makeTrackInput(const TrackRequest& request, const VehicleDescription&
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   const double vehicle_length =
       offsets.empty() ? 0.0 : *std::max_element(offsets.begin(), offsets.end());
+  if (request.scale != 1.0 && !isRandomTrack(request.track))
+    throw std::invalid_argument("a scale is for the random tracks (a spectrum), not \"" +
+                                request.track + "\"");
   TrackInput input;
   if (isMeasuredTrack(request.track)) {
     auto profile = std::make_shared<TabulatedProfile>(loadMeasuredProfile(request.track));
