@@ -219,16 +219,16 @@ int runStudy(const std::vector<std::string>& words, std::ostream& out) {
   double simulation_s = 0.0, histories_s = 0.0;
   for (const auto& run : results.runs)
     for (const RunSummary& s : run) simulation_s += s.wall_s, histories_s += s.output_wall_s;
+  // The summary first, so that the output ends with the tables.
   out << "railsim study " << study.path << ": " << study.runs.size() << " runs x "
       << study.speeds_m_s.size() << " speeds, " << study.simulation.duration_s << " s each, "
-      << getEngineName(study.engine) << " engine, vehicle " << study.vehicle_path << "\n\n"
-      << tables;
+      << getEngineName(study.engine) << " engine, vehicle " << study.vehicle_path << "\n";
   out << std::setprecision(3) << "wrote " << files.size() << " files to " << out_dir.string()
       << "\ntime: " << results.wall_s + tables_s << " s wall on "
       << std::min(options.jobs, static_cast<int>(study.runs.size() * study.speeds_m_s.size()))
-      << " workers; summed over "
-      << "the runs: simulation " << simulation_s << " s, writing histories " << histories_s
-      << " s, tables and spectra " << tables_s << " s\n";
+      << " workers; summed over the runs: simulation " << simulation_s << " s, writing histories "
+      << histories_s << " s, tables and spectra " << tables_s << " s\n\n"
+      << tables;
   return 0;
 }
 

@@ -64,8 +64,9 @@ TEST_F(CliStudyTest, PrintsTheTablesAndWritesEveryFile) {
     EXPECT_EQ(e.path().filename().string().rfind(".railsim", 0), std::string::npos);
   }
   EXPECT_EQ(entries, 10u);
-  EXPECT_EQ(test::readText((out / "tables.txt").string()).substr(0, 20),
-            r.out.substr(r.out.find("\n\n") + 2, 20));
+  const std::string tables = test::readText((out / "tables.txt").string());
+  ASSERT_GT(r.out.size(), tables.size());
+  EXPECT_EQ(r.out.substr(r.out.size() - tables.size()), tables);  // the output ends with them
 }
 
 TEST_F(CliStudyTest, BadStudyFileIsOneLineExitTwoAndNothingWritten) {
