@@ -13,6 +13,7 @@ add_library(railsim_core STATIC
   track/track_input.cpp
   run/vehicle_layout.cpp
   run/time_history.cpp
+  run/simulation_options.cpp
   run/controller_plugin.cpp
   run/control_request.cpp
   run/sampled_control.cpp

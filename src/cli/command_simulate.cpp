@@ -1,6 +1,8 @@
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 #include "analysis/spectrum.h"
@@ -13,21 +15,35 @@
 #include "model/model_loader.h"
 #include "run/engine.h"
 #include "run/time_history.h"
+#include "study/study_runner.h"
 
 namespace railsim {
 namespace {
 
-// FILE for one speed; FILE with "_<speed>kmh" before its extension for several.
+// FILE for one speed; FILE with "_<speed>kmh" (to 0.1 km/h) before its extension for several.
 std::string csvPathForSpeed(const std::string& path, double speed_m_s, bool several) {
   if (!several) return path;
   const size_t dot = path.find_last_of('.');
   const size_t slash = path.find_last_of('/');
   const bool has_extension =
       dot != std::string::npos && (slash == std::string::npos || dot > slash);
-  std::ostringstream suffix;
-  suffix << "_" << std::lround(speed_m_s * 3.6) << "kmh";
-  return has_extension ? path.substr(0, dot) + suffix.str() + path.substr(dot)
-                       : path + suffix.str();
+  const std::string suffix = "_" + getSpeedTag(speed_m_s);
+  return has_extension ? path.substr(0, dot) + suffix + path.substr(dot) : path + suffix;
+}
+
+// The CSV of every speed, checked before anything runs: distinct, and allowed to be written.
+std::vector<std::string> planCsvFiles(const Arguments& args, const std::vector<double>& speeds) {
+  std::vector<std::string> paths;
+  if (!args.has("--csv")) return paths;
+  std::set<std::string> seen;
+  for (double speed : speeds) {
+    paths.push_back(csvPathForSpeed(args.get("--csv"), speed, speeds.size() > 1));
+    if (!seen.insert(paths.back()).second)
+      throw UsageError("--speed: two speeds are the same to 0.1 km/h and would share " +
+                       paths.back());
+    checkOutputPath(paths.back());
+  }
+  return paths;
 }
 
 void printSummary(const TimeHistory& history, std::ostream& out) {
@@ -59,6 +75,7 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   options.accuracy = args.getPositive("--accuracy", options.accuracy);
   options.substeps = args.getInt("--substeps", options.substeps, 1, 1000);
   const std::vector<double> speeds = getSpeeds(args);
+  const std::vector<std::string> csv_paths = planCsvFiles(args, speeds);
   LoadOptions load;
   load.bending_modes = args.getInt("--modes", 0, 1, 10);
   const std::string& path = args.positional()[0];
@@ -67,6 +84,11 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
 
   const std::unique_ptr<Engine> runner =
       makeEngine(engine, VehicleLayout(vehicle, control.has_value()));
+  try {
+    checkSimulationOptions(options, runner->getLayout().getChannels().size());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--duration, --dt, --accuracy: ") + e.what());
+  }
   // One profile for every speed: a random one is synthesized once, from the seed.
   const TrackInput track = makeTrackInput(args, vehicle);
 
@@ -98,12 +120,16 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
     printSummary(histories[i], out);
     out << "\n";
   }
-  if (args.has("--csv"))
-    for (size_t i = 0; i < speeds.size(); ++i) {
-      const std::string csv = csvPathForSpeed(args.get("--csv"), speeds[i], speeds.size() > 1);
-      writeTimeHistoryCsv(csv, histories[i]);
-      out << "wrote " << csv << "\n";
-    }
+  // Every file written before any is renamed into place: all speeds appear, or none.
+  std::vector<std::unique_ptr<AtomicFile>> files;
+  for (size_t i = 0; i < csv_paths.size(); ++i) {
+    files.push_back(std::make_unique<AtomicFile>(csv_paths[i]));
+    writeTimeHistoryCsv(*files.back(), histories[i]);
+  }
+  for (const auto& file : files) {
+    file->commit();
+    out << "wrote " << file->getPath() << "\n";
+  }
   return 0;
 }
 

@@ -1,10 +1,14 @@
 // railsim: railway-vehicle vertical dynamics. One verb per command; see README.md.
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "model/model_error.h"
 #include "run/controller.h"
 #include "run/simulation_options.h"
@@ -34,6 +38,18 @@ constexpr const char* kUsage =
     "  railsim compare PASSIVE.csv CONTROLLED.csv [--channels a,b] [--settle S]\n"
     "  (see README.md for every option)\n";
 
+// A message on one line: a library's multi-line text (SimTK's exceptions) joined with spaces.
+std::string oneLine(const std::string& text) {
+  std::string line;
+  for (char c : text) {
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    if (c == ' ' && (line.empty() || line.back() == ' ')) continue;
+    line += c;
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,6 +59,19 @@ int main(int argc, char** argv) {
     return words.empty() ? 2 : 0;
   }
   const std::vector<std::string> rest(words.begin() + 1, words.end());
+  // Every file the command line names is an input, except what --csv and --out name: no output
+  // may replace one. Temporaries are removed if the run is interrupted.
+  std::vector<std::string> inputs;
+  for (size_t i = 0; i < rest.size(); ++i) {
+    if ((rest[i] == "--csv" || rest[i] == "--out") && i + 1 < rest.size()) {
+      ++i;
+      continue;
+    }
+    std::error_code error;
+    if (std::filesystem::exists(rest[i], error)) inputs.push_back(rest[i]);
+  }
+  railsim::protectInputs(inputs);
+  railsim::installTemporaryFileCleanup();
   try {
     if (words[0] == "modes") return railsim::runModesCommand(rest, std::cout);
     if (words[0] == "simulate") return railsim::runSimulateCommand(rest, std::cout);
@@ -60,20 +89,32 @@ int main(int argc, char** argv) {
   } catch (const railsim::UsageError& e) {
     std::cerr << "railsim: " << e.what() << "\n" << kUsage;
     return 2;
+  } catch (const railsim::OutputRefused& e) {
+    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    return 2;
   } catch (const railsim::ModelError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << oneLine(e.what()) << "\n";
     return 2;
   } catch (const railsim::ControllerSetupError& e) {
-    std::cerr << "railsim: " << e.what() << "\n";
+    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
     return 2;
   } catch (const railsim::ControllerRunError& e) {
-    std::cerr << "railsim: " << e.what() << "\n";
+    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
     return 3;
   } catch (const railsim::SimulationError& e) {
-    std::cerr << "railsim: " << e.what() << "\n";
+    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    return 3;
+  } catch (const std::invalid_argument& e) {  // bad input found past the option parsing
+    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "railsim: out of memory\n";
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "railsim: " << e.what() << "\n";
+    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "railsim: an unknown error\n";
     return 1;
   }
 }

@@ -2,12 +2,18 @@
 
 #include <stdexcept>
 
+#include "model/number_text.h"
 #include "track/track_spectrum.h"
 
 namespace railsim {
 std::vector<double> getSpeeds(const Arguments& args) {
   std::vector<double> speeds = args.getPositiveList("--speed", "100");
-  for (double& v : speeds) v /= 3.6;
+  for (double& v : speeds) {
+    if (v > kMaxSpeed_km_h)
+      throw UsageError("--speed expects km/h in (0, " + formatNumber(kMaxSpeed_km_h) + "], got " +
+                       formatNumber(v));
+    v /= 3.6;
+  }
   return speeds;
 }
 

@@ -30,7 +30,8 @@ std::pair<double, double> getBand(const Arguments& args);
 // The synthesis of a random profile from --band and --seed (an integer, default 1).
 ProfileSynthesis getProfileSynthesis(const Arguments& args);
 
-// --speed as a comma-separated list of km/h (default 100), returned in m/s.
+// --speed as a comma-separated list of km/h in (0, 1000] (default 100), returned in m/s.
+inline constexpr double kMaxSpeed_km_h = 1000.0;
 std::vector<double> getSpeeds(const Arguments& args);
 
 // The option names read above, for Arguments' list of known options: those of a named track

@@ -15,6 +15,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "io/atomic_file.h"
 #include "model/model_error.h"
 
 namespace railsim {
@@ -134,52 +135,6 @@ void formatCsv(const TimeHistory& history, const std::vector<size_t>& order, Flu
   flush(begin, static_cast<size_t>(out - begin));
 }
 
-[[noreturn]] void throwCannotWrite(const std::string& path) {
-  throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-}
-
-// The file beside `path` that becomes it on commit(); removed if never committed. Its name is
-// unique to the process and, through the counter, to the call: studies write on worker threads.
-class TemporaryFile {
- public:
-  explicit TemporaryFile(const std::string& path)
-      : path_(path),
-        temporary_(path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(count_++)) {
-    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd_ < 0) throwCannotWrite(path_);
-  }
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-  ~TemporaryFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!committed_) ::unlink(temporary_.c_str());
-  }
-
-  void write(const char* data, size_t size) {
-    while (size > 0) {
-      const ssize_t n = ::write(fd_, data, size);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) throwCannotWrite(path_);
-      data += n;
-      size -= static_cast<size_t>(n);
-    }
-  }
-
-  void commit() {
-    const int fd = fd_;
-    fd_ = -1;
-    if (::close(fd) != 0 || std::rename(temporary_.c_str(), path_.c_str()) != 0)
-      throwCannotWrite(path_);
-    committed_ = true;
-  }
-
- private:
-  static inline std::atomic<unsigned> count_{0};
-  std::string path_, temporary_;
-  int fd_ = -1;
-  bool committed_ = false;
-};
-
 // Lines as std::getline splits them (a last line without '\n' counts, nothing after a final '\n'
 // does), read through one buffer that grows only for a line longer than it.
 class LineReader {
@@ -270,11 +225,17 @@ class FileDescriptor {
 
 void writeTimeHistoryCsv(const std::string& path, const TimeHistory& history,
                          const std::vector<size_t>& columns) {
-  const std::vector<size_t> order = resolveColumns(history, columns, path);
-  checkFinite(path, history, order);
-  TemporaryFile file(path);
-  formatCsv(history, order, [&](const char* data, size_t size) { file.write(data, size); });
+  checkFinite(path, history, resolveColumns(history, columns, path));  // before any file exists
+  AtomicFile file(path);
+  writeTimeHistoryCsv(file, history, columns);
   file.commit();
+}
+
+void writeTimeHistoryCsv(AtomicFile& file, const TimeHistory& history,
+                         const std::vector<size_t>& columns) {
+  const std::vector<size_t> order = resolveColumns(history, columns, file.getPath());
+  checkFinite(file.getPath(), history, order);
+  formatCsv(history, order, [&](const char* data, size_t size) { file.write(data, size); });
 }
 
 std::string formatTimeHistoryCsvText(const TimeHistory& history,

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.h"
 #include "run/time_history.h"
 
 namespace railsim {
@@ -18,6 +19,9 @@ namespace railsim {
 // std::out_of_range for a column that does not exist and std::logic_error for a column shorter or
 // longer than time_s.
 void writeTimeHistoryCsv(const std::string& path, const TimeHistory& history,
+                         const std::vector<size_t>& columns = {});
+// The same into an open AtomicFile, left for the caller to commit (several files together).
+void writeTimeHistoryCsv(AtomicFile& file, const TimeHistory& history,
                          const std::vector<size_t>& columns = {});
 
 // The same text as a string; non-finite values are written as the ostream wrote them ("nan",

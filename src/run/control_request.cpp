@@ -17,13 +17,6 @@ ControlOptions makeControlOptions(const ControlRequest& request) {
   return control;
 }
 
-std::string formatNumber(double value) {
-  std::ostringstream text;
-  text.precision(10);
-  text << value;
-  return text.str();
-}
-
 std::vector<std::string> describeControl(const ControlOptions& control,
                                          const VehicleDescription& vehicle) {
   std::vector<std::string> lines = {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "model/number_text.h"
 #include "model/vehicle_description.h"
 #include "run/simulation_options.h"
 
@@ -28,9 +29,6 @@ struct ControlRequest {
 // parameters. Throws ControllerSetupError. The ranges of kpc, the sample time and the filter are
 // checked where the run starts (SampledControl).
 ControlOptions makeControlOptions(const ControlRequest& request);
-
-// A number with 10 significant digits, for the notes and messages.
-std::string formatNumber(double value);
 
 // "key=value" lines that record a controlled run's settings with its results.
 std::vector<std::string> describeControl(const ControlOptions& control,

@@ -1,6 +1,7 @@
 // Settings shared by both engines' time-domain simulations, and the control of a semi-active run.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -34,6 +35,14 @@ struct SimulationOptions {
   // (docs/validation.md).
   int substeps = 2;
 };
+
+// The memory a run's history may take: half the machine's memory, at most 8 GiB.
+double getMemoryBudgetBytes();
+
+// Throws std::invalid_argument for a duration or interval that is not a positive number, an
+// interval longer than the duration, an accuracy outside [1e-12, 0.1], or a history (samples x
+// `channels` doubles) over getMemoryBudgetBytes(). Both engines call it before allocating.
+void checkSimulationOptions(const SimulationOptions& options, size_t channels);
 
 // A semi-active run: the controller and the sampling around it (thesis ch. 4). Every value here is
 // recorded with the results.

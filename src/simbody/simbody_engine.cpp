@@ -13,6 +13,7 @@ namespace railsim {
 TimeHistory SimbodyEngine::simulate(const WheelsetExcitation& excitation,
                                     const SimulationOptions& options,
                                     const ControlOptions* control) const {
+  checkSimulationOptions(options, layout_.getChannels().size());
   if (!layout_.isSemiActive()) return simulateSimbody(SimbodyVehicle(layout_, excitation), options);
   if (control == nullptr) throw std::invalid_argument("a semi-active run needs a controller");
   SampledControl sampled(layout_, *control, options.output_interval_s);

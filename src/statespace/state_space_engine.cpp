@@ -16,6 +16,7 @@ Eigen::MatrixXd StateSpaceEngine::calcStateMatrix() const {
 TimeHistory StateSpaceEngine::simulate(const WheelsetExcitation& excitation,
                                        const SimulationOptions& options,
                                        const ControlOptions* control) const {
+  checkSimulationOptions(options, getLayout().getChannels().size());
   TimeHistory history;
   if (getLayout().isSemiActive()) {
     if (control == nullptr) throw std::invalid_argument("a semi-active run needs a controller");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "model/number_text.h"
 #include "track/measured_profile.h"
 
 namespace railsim {
@@ -41,6 +42,15 @@ ProfileSynthesis makeProfileSynthesis(const TrackRequest& request) {
   // a few % of the spectrum's integral (the FRA spectra carry most of it near the long cut-off).
   synthesis.length_m = 10000.0 * std::ceil(20.0 * longest / 10000.0);
   synthesis.seed = request.seed;
+  // The synthesis holds a few arrays of this many points: refuse before allocating them.
+  const double points = synthesis.length_m / synthesis.spacing_m;
+  if (!(points <= kMaxProfilePoints))
+    throw std::invalid_argument(
+        "the wavelength band " + formatNumber(shortest) + "-" + formatNumber(longest) +
+        " m needs a profile of " + formatNumber(points) + " points (a period of " +
+        formatNumber(synthesis.length_m) + " m at " + formatNumber(synthesis.spacing_m) +
+        " m), more than " + formatNumber(kMaxProfilePoints) +
+        ": raise the shortest wavelength or lower the longest");
   return synthesis;
 }
 

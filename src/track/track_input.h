@@ -39,7 +39,10 @@ bool isMeasuredTrack(const std::string& track);  // names a .csv file
 bool isRandomTrack(const std::string& track);    // names a spectrum
 
 // The synthesis of a random track: periodic over a whole number of 10 km and at least 20 longest
-// wavelengths, so that a seed gives the same track to every speed and run, however long.
+// wavelengths, so that a seed gives the same track to every speed and run, however long; its grid
+// is min(5 cm, shortest / 20). Throws std::invalid_argument for an empty band or one that needs
+// more than kMaxProfilePoints (a 1 m shortest wavelength allows a longest of 5 km).
+inline constexpr double kMaxProfilePoints = 2e6 * 10;
 ProfileSynthesis makeProfileSynthesis(const TrackRequest& request);
 
 // The profile of a named (not measured) track. Throws std::invalid_argument for an unknown name,

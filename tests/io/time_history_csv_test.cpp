@@ -303,14 +303,14 @@ TEST_F(TimeHistoryCsvTest, FailsInAMissingDirectoryLeavingNothing) {
   EXPECT_TRUE(listFiles().empty());
 }
 
-TEST_F(TimeHistoryCsvTest, FailedRenameRemovesTheTemporary) {
+TEST_F(TimeHistoryCsvTest, ADirectoryInTheWayIsRefusedAndNothingIsLeft) {
   const std::string path = pathOf("run.csv");
   fs::create_directory(path);
   try {
     writeTimeHistoryCsv(path, makeHistory(10, 2));
-    FAIL() << "expected a runtime_error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot write: Is a directory");
+    FAIL() << "expected OutputRefused";
+  } catch (const OutputRefused& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": is a directory; choose another file");
   }
   EXPECT_EQ(listFiles(), std::vector<std::string>{"run.csv"});
 }
