@@ -30,6 +30,7 @@ add_executable(railsim_tests
   study/study_runner_test.cpp
   study/study_calibration_test.cpp
   cli/cli_study_test.cpp
+  cli/cli_reliability_test.cpp
 )
 target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody railsim_engines railsim_study
                       GTest::gtest_main ${CMAKE_DL_LIBS})

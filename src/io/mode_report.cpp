@@ -1,5 +1,7 @@
 #include "io/mode_report.h"
 
+#include "model/number_text.h"
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -12,6 +14,7 @@ constexpr double kTwoPi = 2.0 * M_PI;
 constexpr double kNegligibleAmplitude = 1e-6;
 
 std::string fixed(double value, int decimals) {
+  if (!std::isfinite(value)) return "-";  // undefined (a zero eigenvalue's damping ratio)
   const double scale = std::pow(10.0, decimals);
   if (std::round(value * scale) == 0.0) value = 0.0;  // no "-0"
   std::ostringstream text;
@@ -81,7 +84,8 @@ std::string formatModeCsv(const std::vector<Mode>& modes,
     csv << i + 1 << ",\"" << m.name << "\"," << m.eigenvalue.real() << "," << m.eigenvalue.imag()
         << "," << m.damped_angular_frequency_rad_s / kTwoPi << ","
         << m.damped_angular_frequency_rad_s << "," << m.damping_ratio_thesis << ","
-        << m.damping_ratio << "," << free_coordinates[m.dominant].name;
+        << (std::isfinite(m.damping_ratio) ? formatNumber(m.damping_ratio) : "") << ","
+        << free_coordinates[m.dominant].name;
     for (double a : m.amplitude) csv << "," << a;
     for (size_t k = 0; k < m.phase_deg.size(); ++k) {
       csv << ",";

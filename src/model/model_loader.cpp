@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -452,6 +453,8 @@ VehicleDescription loadVehicleFromString(const std::string& xml, const std::stri
 }
 
 VehicleDescription loadVehicle(const std::string& path, const LoadOptions& options) {
+  if (std::filesystem::is_directory(path))
+    throw ModelError(path + ":0: is a directory, expected a model file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError(path + ":0: cannot open the model file: " + std::strerror(errno));
   std::ostringstream text;

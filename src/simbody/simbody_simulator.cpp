@@ -1,6 +1,7 @@
 #include "simbody/simbody_simulator.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace railsim {
 namespace {
@@ -141,6 +142,37 @@ SimTK::State makeInitialState(const SimbodyVehicle& vehicle, const SimulationOpt
   return initial;
 }
 
+// A run that needs far more steps than any sane model (the shipped vehicles take 0.1-1.1 steps per
+// simulated millisecond, passive or controlled, on every shipped track) is stopped instead of
+// running for hours: a model too stiff for an explicit integrator at this accuracy.
+class StepBudget {
+ public:
+  StepBudget(const SimbodyVehicle& vehicle, double duration_s)
+      : vehicle_(vehicle), budget_(static_cast<long>(kStepsPerSecond * duration_s) + 10000) {}
+
+  void check(const SimTK::Integrator& integrator) const {
+    if (integrator.getNumStepsTaken() <= budget_) return;
+    const VehicleDescription& d = vehicle_.getLayout().getVehicle();
+    size_t stiffest = 0;
+    for (size_t e = 1; e < d.elements.size(); ++e)
+      if (d.elements[e].stiffness_N_per_m > d.elements[stiffest].stiffness_N_per_m) stiffest = e;
+    std::ostringstream message;
+    message << "the Simbody integrator took " << integrator.getNumStepsTaken()
+            << " steps by t = " << integrator.getTime() << " s (the budget is " << kStepsPerSecond
+            << " per simulated second): the model is too stiff for it at this accuracy";
+    if (!d.elements.empty())
+      message << " (the stiffest element is " << d.elements[stiffest].name
+              << ", k = " << d.elements[stiffest].stiffness_N_per_m << " N/m)";
+    message << "; check the stiffness values or use --engine statespace";
+    throw SimulationError(message.str());
+  }
+
+ private:
+  static constexpr double kStepsPerSecond = 50000;
+  const SimbodyVehicle& vehicle_;
+  long budget_;
+};
+
 // Passive: the integrator takes the steps its accuracy needs and the step ends are resampled.
 TimeHistory simulatePassive(const SimbodyVehicle& vehicle, const SimulationOptions& options,
                             const std::function<void(const SimTK::State&)>& on_step,
@@ -153,8 +185,10 @@ TimeHistory simulatePassive(const SimbodyVehicle& vehicle, const SimulationOptio
   const long samples = std::lround(options.duration_s / options.output_interval_s);
   const double end_time = samples * options.output_interval_s;
   Resampler resampler(vehicle.getLayout().getChannels(), options.output_interval_s, samples);
+  const StepBudget budget(vehicle, options.duration_s);
   const SimTK::State& now = integrator.getState();
   while (true) {
+    budget.check(integrator);
     system.realize(now, SimTK::Stage::Acceleration);  // usually already done by the integrator
     resampler.addStepEnd(recorder.sample(now));
     if (on_step) on_step(now);
@@ -196,9 +230,11 @@ TimeHistory simulateControlled(const SimbodyVehicle& vehicle, const SimulationOp
     if (vehicle.getLayout().getChannels()[c].isHeld()) held.push_back(c);
   const long samples = std::lround(options.duration_s / dt);
   const double end_time = samples * dt;
+  const StepBudget budget(vehicle, options.duration_s);
   const SimTK::State& now = integrator.getState();
   std::vector<double> previous;
   for (long k = 0; k <= samples;) {
+    budget.check(integrator);
     if (k > 0 && now.getTime() >= end_time)  // guards the loop: every record must be reached
       throw SimulationError("the Simbody engine reached the end without the record at t = " +
                             std::to_string(k * dt) + " s");

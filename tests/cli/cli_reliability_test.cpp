@@ -1,0 +1,122 @@
+// Hostile but realistic input (issue 10): each case ends in one line, a non-zero exit status, no
+// NaN, and no file lost or replaced.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "support/cli_runner.h"
+#include "support/test_paths.h"
+
+namespace railsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CliReliabilityTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("railsim_cli_reliability_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    model_ = (dir_ / "model.urdf").string();
+    fs::copy_file(test::sourcePath("models/config1.urdf"), model_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  test::RunResult run(const std::string& arguments) {
+    return test::runRailsim(arguments, (dir_ / "capture").string());
+  }
+  // Exit status `status`, one line on stderr (before any usage text) containing `expected`,
+  // no NaN or infinity printed.
+  void expectRefused(const std::string& arguments, int status, const std::string& expected) {
+    const test::RunResult r = run(arguments);
+    EXPECT_EQ(r.status, status) << arguments << "\n" << r.err;
+    const std::string first = r.err.substr(0, r.err.find('\n'));
+    EXPECT_NE(first.find(expected), std::string::npos) << arguments << "\n" << r.err;
+    EXPECT_FALSE(std::regex_search(r.out, std::regex("\\b(nan|inf)\\b", std::regex::icase)))
+        << arguments << "\n"
+        << r.out;
+  }
+
+  fs::path dir_;
+  std::string model_;
+};
+
+TEST_F(CliReliabilityTest, AnOutputNeverReplacesAnInputADeviceALinkOrAReadOnlyFile) {
+  const std::string before = test::readText(model_);
+  expectRefused("simulate " + model_ + " --duration 1 --csv " + model_, 2,
+                "is an input of this run");
+  EXPECT_EQ(test::readText(model_), before);
+  const std::string history = (dir_ / "run.csv").string();
+  ASSERT_EQ(run("simulate " + model_ + " --duration 1 --csv " + history).status, 0);
+  const std::string recorded = test::readText(history);
+  expectRefused("psd " + history + " --segment 256 --csv " + history, 2, "is an input of this run");
+  EXPECT_EQ(test::readText(history), recorded);
+  expectRefused("simulate " + model_ + " --duration 1 --csv /dev/null", 2, "is not a regular file");
+  fs::create_symlink(dir_ / "elsewhere.csv", dir_ / "link.csv");
+  expectRefused("simulate " + model_ + " --duration 1 --csv " + (dir_ / "link.csv").string(), 2,
+                "is a symbolic link");
+  const fs::path read_only = dir_ / "read_only.csv";
+  std::ofstream(read_only) << "keep me\n";
+  ::chmod(read_only.c_str(), 0444);
+  expectRefused("simulate " + model_ + " --duration 1 --csv " + read_only.string(), 2,
+                "is read-only");
+  EXPECT_EQ(test::readText(read_only.string()), "keep me\n");
+  // Two speeds that would share a file are refused before anything runs or is written.
+  expectRefused(
+      "simulate " + model_ + " --duration 1 --speed 80,80.02 --csv " + (dir_ / "x.csv").string(), 2,
+      "would share");
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+TEST_F(CliReliabilityTest, RunsThatWouldNotFitOrMakeNoSenseAreRefusedBeforeAllocating) {
+  for (const char* engine : {"statespace", "simbody"}) {
+    const std::string base = "simulate " + model_ + " --engine " + engine;
+    expectRefused(base + " --duration 1e300", 2, "GiB allowed");
+    expectRefused(base + " --dt 1e-300", 2, "GiB allowed");
+    expectRefused(base + " --duration 1e6", 2, "GiB allowed");
+    expectRefused(base + " --dt 2 --duration 1", 2, "longer than the duration");
+    expectRefused(base + " --accuracy 1 --duration 0.1", 2, "accuracy must be in");
+  }
+  expectRefused("simulate " + model_ + " --speed 1e300 --duration 0.1", 2, "--speed expects");
+  expectRefused("simulate " + model_ + " --track ore-b176-low --band 0.001,150", 2,
+                "needs a profile of 200000000 points");
+  expectRefused("profile --track ore-b176-low --band 0.001,150 --csv " + (dir_ / "p.csv").string(),
+                2, "needs a profile");
+  expectRefused("spectra --band 1e-300,1e300", 2, "needs a profile");
+  EXPECT_FALSE(fs::exists(dir_ / "p.csv"));
+}
+
+TEST_F(CliReliabilityTest, ModelsThatAreNotModels) {
+  expectRefused("modes " + dir_.string(), 2, "is a directory, expected a model file");
+  // Without any suspension every mode is a free drift: no damping ratio to print, and no NaN.
+  std::string text = test::readText(model_);
+  text = std::regex_replace(text, std::regex("<rail:spring_damper [^]*?</rail:spring_damper>"), "");
+  text = std::regex_replace(text, std::regex("<rail:semi_active_damper [^>]*/>"), "");
+  const std::string bare = (dir_ / "bare.urdf").string();
+  std::ofstream(bare) << text;
+  const test::RunResult r = run("modes " + bare);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(std::regex_search(r.out, std::regex("\\b(nan|inf)\\b", std::regex::icase))) << r.out;
+}
+
+TEST_F(CliReliabilityTest, ATooStiffModelStopsTheSimbodyRunWithItsStiffestElement) {
+  std::string text = test::readText(model_);
+  text = std::regex_replace(text, std::regex("stiffness=\"2400000\""), "stiffness=\"1e15\"");
+  const std::string stiff = (dir_ / "stiff.urdf").string();
+  std::ofstream(stiff) << text;
+  expectRefused("simulate " + stiff + " --engine simbody --duration 0.1", 3,
+                "too stiff for it at this accuracy (the stiffest element is primary_11");
+}
+
+}  // namespace
+}  // namespace railsim
