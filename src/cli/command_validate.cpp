@@ -67,6 +67,8 @@ bool checkEigenvalues(const StateSpaceModel& model, const VehicleDescription& ve
 }
 
 // Excitation frequencies: 0.5 Hz, every oscillatory mode between 0.5 and 30 Hz, and 30 Hz.
+constexpr double kMaxSettle_s = 600.0;
+
 std::vector<double> pickFrequencies(const std::vector<Mode>& modes) {
   std::vector<double> f = {0.5, 30.0};
   for (const Mode& m : modes) {
@@ -88,6 +90,13 @@ bool checkHarmonics(const StateSpaceModel& model, const VehicleDescription& vehi
   double slowest_decay = INFINITY;
   for (const Mode& m : modes) slowest_decay = std::min(slowest_decay, -m.eigenvalue.real());
   const double settle_s = std::log(1e4) / slowest_decay;
+  // A mode that does not decay (a body without suspension, an undamped one) has no steady state.
+  if (!(settle_s > 0.0 && settle_s <= kMaxSettle_s))
+    throw std::invalid_argument("validate: the slowest mode decays at " +
+                                formatNumber(std::max(0.0, slowest_decay)) +
+                                " 1/s, too slowly for a steady-state comparison (at least " +
+                                formatNumber(std::log(1e4) / kMaxSettle_s) +
+                                " 1/s is needed); every body needs suspension with damping");
   const std::vector<Coordinate>& free = model.getFreeCoordinates();
   out << "Harmonic steady state at 100 km/h, 1 mm track amplitude (settled " << std::fixed
       << std::setprecision(1) << settle_s << " s): amplitudes, Simbody vs state-space FRF\n";

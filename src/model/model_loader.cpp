@@ -140,6 +140,10 @@ class Loader {
           xml_.fail(*child, "duplicate " + tag + " name \"" + name + "\" (first on line " +
                                 std::to_string(lines[name]) + ")");
         if (tag == "link") {
+          // urdfdom builds its tree recursively: thousands of nested links overflow its stack.
+          if (link_order_.size() == kMaxLinks)
+            xml_.fail(*child, "more than " + std::to_string(kMaxLinks) +
+                                  " links; a vehicle model has a few dozen");
           checkLink(xml_, *child);
           link_order_.push_back(name);
           link_elements_[name] = child;
@@ -200,12 +204,18 @@ class Loader {
     }
   }
 
-  void addFramePositions(const urdf::Link& link, const Vec3& position,
+  // Depth-first with an explicit stack: a file may chain any number of links.
+  void addFramePositions(const urdf::Link& root, const Vec3& origin,
                          std::map<std::string, Vec3>& positions) {
-    positions[link.name] = position;
-    for (const urdf::LinkSharedPtr& child : link.child_links) {
-      const urdf::Vector3& p = child->parent_joint->parent_to_joint_origin_transform.position;
-      addFramePositions(*child, add(position, {p.x, p.y, p.z}), positions);
+    std::vector<std::pair<const urdf::Link*, Vec3>> stack = {{&root, origin}};
+    while (!stack.empty()) {
+      const auto [link, position] = stack.back();
+      stack.pop_back();
+      positions[link->name] = position;
+      for (const urdf::LinkSharedPtr& child : link->child_links) {
+        const urdf::Vector3& p = child->parent_joint->parent_to_joint_origin_transform.position;
+        stack.emplace_back(child.get(), add(position, {p.x, p.y, p.z}));
+      }
     }
   }
 
@@ -441,6 +451,7 @@ class Loader {
   std::map<std::string, const XMLElement*> link_elements_;
   std::vector<const XMLElement*> joint_elements_;
   std::map<std::string, Vec3> link_frames_;
+  static constexpr size_t kMaxLinks = 1000;
   std::vector<std::string> link_order_;
   std::map<std::string, std::vector<const XMLElement*>> rail_elements_;
 };

@@ -104,9 +104,25 @@ TEST_F(CliReliabilityTest, ModelsThatAreNotModels) {
   text = std::regex_replace(text, std::regex("<rail:semi_active_damper [^>]*/>"), "");
   const std::string bare = (dir_ / "bare.urdf").string();
   std::ofstream(bare) << text;
+  expectRefused("validate " + bare, 2, "too slowly for a steady-state comparison");
   const test::RunResult r = run("modes " + bare);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(std::regex_search(r.out, std::regex("\\b(nan|inf)\\b", std::regex::icase))) << r.out;
+}
+
+TEST_F(CliReliabilityTest, AModelOfThousandsOfNestedLinksIsRefusedNotAStackOverflow) {
+  std::string links, joints;
+  for (int i = 0; i < 5000; ++i) {
+    links += "<link name=\"x" + std::to_string(i) + "\"/>\n";
+    joints += "<joint name=\"j" + std::to_string(i) + "\" type=\"floating\"><parent link=\"" +
+              (i == 0 ? std::string("carbody") : "x" + std::to_string(i - 1)) +
+              "\"/><child link=\"x" + std::to_string(i) + "\"/></joint>\n";
+  }
+  std::string text = test::readText(model_);
+  text.replace(text.find("</robot>"), 8, links + joints + "</robot>");
+  const std::string chain = (dir_ / "chain.urdf").string();
+  std::ofstream(chain) << text;
+  expectRefused("modes " + chain, 2, "more than 1000 links");
 }
 
 TEST_F(CliReliabilityTest, ATooStiffModelStopsTheSimbodyRunWithItsStiffestElement) {
