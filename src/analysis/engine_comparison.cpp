@@ -14,7 +14,9 @@ std::vector<EigenvalueMatch> matchEigenvalues(const Eigen::VectorXcd& reference,
     for (int j = 1; j < other.size(); ++j)
       if (std::abs(other(j) - reference(i)) < std::abs(m.nearest - reference(i)))
         m.nearest = other(j);
-    m.relative_difference = std::abs(m.nearest - m.reference) / std::abs(m.reference);
+    // Relative to |lambda|; for a zero eigenvalue (a body without suspension), to 1 1/s.
+    const double scale = std::abs(m.reference) > 0.0 ? std::abs(m.reference) : 1.0;
+    m.relative_difference = std::abs(m.nearest - m.reference) / scale;
     matches.push_back(m);
   }
   return matches;
