@@ -16,6 +16,7 @@
 #include "io/time_history_csv.h"
 #include "railsim_controller.h"
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 #include "support/test_paths.h"
 
 namespace railsim {
@@ -31,10 +32,7 @@ const char* const kDamperChannels[] = {".u_R", ".I_R", ".I", ".u_F", ".rate"};
 class CliControlTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("railsim_cli_control_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    dir_ = test::makeTestDirectory("cli_control");
     model_ = test::sourcePath("models/config1.urdf");
     csv_ = (dir_ / "run.csv").string();
   }

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 #include "support/test_paths.h"
 
 namespace railsim {
@@ -21,11 +22,7 @@ namespace fs = std::filesystem;
 class CliReliabilityTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("railsim_cli_reliability_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::makeTestDirectory("cli_reliability");
     model_ = (dir_ / "model.urdf").string();
     fs::copy_file(test::sourcePath("models/config1.urdf"), model_);
   }

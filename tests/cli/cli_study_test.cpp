@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 #include "support/test_paths.h"
 
 namespace railsim {
@@ -19,13 +20,7 @@ namespace fs = std::filesystem;
 
 class CliStudyTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("railsim_cli_study_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::makeTestDirectory("cli_study"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   std::string writeStudy(const std::string& name, const std::string& runs) {

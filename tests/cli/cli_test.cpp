@@ -10,6 +10,7 @@
 
 #include "io/time_history_csv.h"
 #include "support/cli_runner.h"
+#include "support/test_directory.h"
 #include "support/test_paths.h"
 #include "track/measured_profile.h"
 #include "track/track_spectrum.h"
@@ -23,12 +24,7 @@ using test::RunResult;
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("railsim_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::makeTestDirectory("cli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   RunResult run(const std::string& arguments) {

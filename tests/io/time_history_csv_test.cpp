@@ -23,6 +23,7 @@
 
 #include "model/model_error.h"
 #include "run/time_history.h"
+#include "support/test_directory.h"
 #include "support/test_paths.h"
 
 namespace railsim {
@@ -69,12 +70,7 @@ TimeHistory makeHistory(size_t samples, size_t channels) {
 
 class TimeHistoryCsvTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("railsim_io_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::makeTestDirectory("io"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   std::string pathOf(const std::string& name) const { return (dir_ / name).string(); }
