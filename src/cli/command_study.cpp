@@ -185,6 +185,7 @@ int runStudy(const std::vector<std::string>& words, std::ostream& out) {
   const std::vector<std::optional<ControlOptions>> controls = resolveControls(study);
 
   const fs::path out_dir = args.get("--out", fs::path(study.path).stem().string() + "_results");
+  if (out_dir.empty()) throw UsageError("--out expects a directory");
   std::vector<fs::path> inputs = {study.path, study.vehicle_path};
   if (isMeasuredTrack(study.track.track)) inputs.emplace_back(study.track.track);
   const InterruptGuard interrupts;

@@ -72,7 +72,10 @@ void checkOutputPath(const std::string& path) {
   if (S_ISLNK(link.st_mode)) refuse("is a symbolic link, which would be replaced by a file");
   if (S_ISDIR(link.st_mode)) refuse("is a directory");
   if (!S_ISREG(link.st_mode)) refuse("is not a regular file (a device, a pipe or a socket)");
-  if ((link.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0) refuse("is read-only");
+  // Renaming over a file needs only the directory's permission: ask for the file's own. Root may
+  // write anything, so a file without any write bit counts as read-only too.
+  if ((link.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || ::access(path.c_str(), W_OK) != 0)
+    refuse("is read-only");
   const std::lock_guard<std::mutex> lock(getInputsMutex());
   std::error_code error;
   for (const fs::path& input : getInputs())
