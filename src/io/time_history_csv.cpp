@@ -17,6 +17,7 @@
 
 #include "io/atomic_file.h"
 #include "model/model_error.h"
+#include "run/simulation_options.h"
 
 namespace railsim {
 namespace {
@@ -80,7 +81,8 @@ void checkFinite(const std::string& path, const TimeHistory& history,
   }
   if (first == samples) return;
   const double time = history.columns[0][first];
-  throw std::runtime_error(path + ": cannot write: channel " + history.names[channel] + " is " +
+  // A result with a non-finite value is a run that went wrong (exit status 3), not a file to keep.
+  throw SimulationError(path + ": cannot write: channel " + history.names[channel] + " is " +
                            numberText(history.columns[channel][first]) +
                            (std::isfinite(time) ? " at time_s = " + numberText(time)
                                                 : " at sample " + std::to_string(first)));
