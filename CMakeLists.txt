@@ -18,6 +18,16 @@ endforeach()
 
 add_compile_options(-Wall -Wextra)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer on all of our code (cmake -DRAILSIM_SANITIZE=ON);
+# .ci/run builds this into build-sanitize and runs the fast tests under it (docs/reliability.md).
+option(RAILSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(RAILSIM_SANITIZE)
+  # -O1 -g1 (line tables for the reports) builds in about half the time of -O2 -g.
+  set(CMAKE_CXX_FLAGS_OPTIMIZED "-O1 -g1" CACHE STRING "" FORCE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)

@@ -3,12 +3,13 @@
 # through sudo), builds, then runs the main job or the tests.
 #   ./setup.sh run    the thesis's section-5.1 study, studies/section_5_1.toml
 #   ./setup.sh test   the whole test suite with ctest
+#   ./setup.sh sanitize   the fast tests built with ASan and UBSan (build-sanitize/)
 set -euo pipefail
 cd "$(dirname "$0")"
 
 job="${1:-}"
-if [[ "$job" != run && "$job" != test ]]; then
-  echo "usage: ./setup.sh run|test" >&2
+if [[ "$job" != run && "$job" != test && "$job" != sanitize ]]; then
+  echo "usage: ./setup.sh run|test|sanitize" >&2
   exit 2
 fi
 
@@ -25,6 +26,17 @@ if (( ${#missing[@]} > 0 )); then
   if [[ $(id -u) -eq 0 ]]; then sudo=(); else sudo=(sudo); fi
   "${sudo[@]}" apt-get update -q
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+if [[ "$job" == sanitize ]]; then
+  # Every test but the engine cross-validations (validate_*), the shipped studies (study_*) and
+  # the examples, which take minutes under the sanitizers: about 80 s here.
+  cmake -S . -B build-sanitize -DRAILSIM_SANITIZE=ON
+  cmake --build build-sanitize -j "$(nproc)" --target railsim railsim_tests railsim_plugins \
+    railsim_broken_plugins bounce_hook
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "validate_|study_|example_"
+  exit 0
 fi
 
 cmake -S . -B build

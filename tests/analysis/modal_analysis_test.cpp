@@ -123,7 +123,8 @@ TEST(Config2Modes, CarbodyBounceLiesBetweenTheAirSpringLimits) {
   auto series = [&](double k_s) { return 1.0 / (1.0 / k_s + 1.0 / k_p); };
   const double w_free = std::sqrt(2 * series(k + k_u * k_l / (k_u + k_l)) / m);
   const double w_locked = std::sqrt(2 * series(k + k_u) / m);
-  const Mode& bounce = findMode(calcModes(model, v), "carbody bounce");
+  const std::vector<Mode> modes = calcModes(model, v);  // findMode refers into it
+  const Mode& bounce = findMode(modes, "carbody bounce");
   EXPECT_GT(bounce.natural_angular_frequency_rad_s, 0.95 * w_free);
   EXPECT_LT(bounce.natural_angular_frequency_rad_s, w_locked);
 }
