@@ -91,6 +91,11 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   }
   // One profile for every speed: a random one is synthesized once, from the seed.
   const TrackInput track = makeTrackInput(args, vehicle);
+  for (double speed : speeds) try {
+      checkTrackCovers(track, speed, options.duration_s);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--track: ") + e.what());
+    }
 
   // Run every speed before writing anything, so that a failure leaves no partial output.
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);

@@ -83,6 +83,7 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
   // One track for every pair, built once (a random one is synthesized here).
   const TrackInput track = makeTrackInput(study.track, vehicle);
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
+  for (double speed : study.speeds_m_s) checkTrackCovers(track, speed, study.simulation.duration_s);
 
   const int total = static_cast<int>(n_runs * n_speeds);
   std::vector<std::exception_ptr> errors(total);

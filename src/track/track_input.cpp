@@ -89,9 +89,10 @@ TrackInput makeTrackInput(const TrackRequest& request, const VehicleDescription&
   TrackInput input;
   if (isMeasuredTrack(request.track)) {
     auto profile = std::make_shared<TabulatedProfile>(loadMeasuredProfile(request.track));
-    input = {profile, profile->getStart() + vehicle_length};
+    input = {profile, profile->getStart() + vehicle_length, profile->getEnd(), request.track};
   } else {
-    input = {makeNamedProfile(request), isRandomTrack(request.track) ? vehicle_length : 0.0};
+    input.profile = makeNamedProfile(request);
+    input.front_start_m = isRandomTrack(request.track) ? vehicle_length : 0.0;
   }
   // The fade starts under the front wheelset, so every wheelset starts on level track. The step
   // starts level already; a fade would only stretch its ramp.
@@ -102,6 +103,16 @@ TrackInput makeTrackInput(const TrackRequest& request, const VehicleDescription&
     input.profile = std::make_shared<FadeInProfile>(
         input.profile, input.front_start_m, positiveOr(request.lead_in_m, 1.0, "the lead-in"));
   return input;
+}
+
+void checkTrackCovers(const TrackInput& track, double speed_m_s, double duration_s) {
+  const double needed = track.front_start_m + speed_m_s * duration_s;
+  if (needed > track.end_m * (1.0 + 1e-12))
+    throw std::invalid_argument("the measured profile " + track.source + " ends at " +
+                                formatNumber(track.end_m) + " m, but the front wheelset reaches " +
+                                formatNumber(needed) + " m at " + formatNumber(speed_m_s * 3.6) +
+                                " km/h in " + formatNumber(duration_s) +
+                                " s: shorten the run, lower the speed or give a longer profile");
 }
 
 }  // namespace railsim

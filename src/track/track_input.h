@@ -2,6 +2,7 @@
 // profile built from it: one place that turns a name into a track for every command.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,7 +34,14 @@ struct TrackRequest {
 struct TrackInput {
   std::shared_ptr<const TrackProfile> profile;
   double front_start_m = 0.0;
+  // Where a measured profile ends (beyond it the end value would be held); others never end.
+  double end_m = std::numeric_limits<double>::infinity();
+  std::string source;  // the measured file, for messages
 };
+
+// Throws std::invalid_argument when the front wheelset would run past the end of a measured
+// profile at `speed_m_s` within `duration_s` (the run would go on over a flat, made-up track).
+void checkTrackCovers(const TrackInput& track, double speed_m_s, double duration_s);
 
 bool isMeasuredTrack(const std::string& track);  // names a .csv file
 bool isRandomTrack(const std::string& track);    // names a spectrum

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -91,6 +92,21 @@ TEST_F(CliReliabilityTest, RunsThatWouldNotFitOrMakeNoSenseAreRefusedBeforeAlloc
                 2, "needs a profile");
   expectRefused("spectra --band 1e-300,1e300", 2, "needs a profile");
   EXPECT_FALSE(fs::exists(dir_ / "p.csv"));
+}
+
+TEST_F(CliReliabilityTest, AMeasuredProfileShorterThanTheRunIsRefused) {
+  const fs::path profile = dir_ / "short.csv";
+  {
+    std::ofstream out(profile);
+    out << "distance_m,z_m\n";
+    for (int k = 0; k <= 4000; ++k) out << 0.05 * k << "," << 1e-3 * std::sin(0.05 * k) << "\n";
+  }
+  expectRefused(
+      "simulate " + model_ + " --track " + profile.string() + " --speed 100 --duration 10", 2,
+      "ends at 200 m, but the front wheelset reaches");
+  EXPECT_EQ(run("simulate " + model_ + " --track " + profile.string() + " --speed 10 --duration 1")
+                .status,
+            0);
 }
 
 TEST_F(CliReliabilityTest, ModelsThatAreNotModels) {
