@@ -15,6 +15,7 @@
 #include "io/atomic_file.h"
 #include "io/time_history_csv.h"
 #include "run/time_history.h"
+#include "support/ostream_csv.h"
 
 namespace railsim {
 namespace {
@@ -53,29 +54,15 @@ void finish(benchmark::State& state, const std::string& path) {
   std::remove(path.c_str());
 }
 
-std::string formatOstreamLegacy(const TimeHistory& history) {
-  std::ostringstream csv;
-  csv.precision(10);
-  for (const std::string& note : history.notes) csv << "# " << note << "\n";
-  for (size_t c = 0; c < history.names.size(); ++c) csv << (c ? "," : "") << history.names[c];
-  csv << "\n";
-  for (size_t k = 0; k < history.getNumSamples(); ++k) {
-    for (size_t c = 0; c < history.columns.size(); ++c)
-      csv << (c ? "," : "") << history.columns[c][k];
-    csv << "\n";
-  }
-  return csv.str();
-}
-
 void BM_OutputOstreamLegacy(benchmark::State& state) {
   const TimeHistory& history = getHistory();
   const std::string path = benchmarkPath();
-  for (auto _ : state) writeFileAtomically(path, formatOstreamLegacy(history));
+  for (auto _ : state) writeFileAtomically(path, test::formatWithOstream(history));
   finish(state, path);
 }
 
-// formatTimeHistoryCsvText's whole text, then writeFileAtomically: what simulate did before (now with
-// writeTimeHistoryCsv's number formatting).
+// formatTimeHistoryCsvText's whole text, then writeFileAtomically: what simulate did before (now
+// with writeTimeHistoryCsv's number formatting).
 void BM_OutputFormatThenWrite(benchmark::State& state) {
   const TimeHistory& history = getHistory();
   const std::string path = benchmarkPath();

@@ -23,6 +23,7 @@
 
 #include "model/model_error.h"
 #include "run/time_history.h"
+#include "support/ostream_csv.h"
 #include "support/test_directory.h"
 #include "support/test_paths.h"
 
@@ -30,21 +31,6 @@ namespace railsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The writer as it was, the reference for the text.
-std::string formatWithOstream(const TimeHistory& history) {
-  std::ostringstream csv;
-  csv.precision(10);
-  for (const std::string& note : history.notes) csv << "# " << note << "\n";
-  for (size_t c = 0; c < history.names.size(); ++c) csv << (c ? "," : "") << history.names[c];
-  csv << "\n";
-  for (size_t k = 0; k < history.getNumSamples(); ++k) {
-    for (size_t c = 0; c < history.columns.size(); ++c)
-      csv << (c ? "," : "") << history.columns[c][k];
-    csv << "\n";
-  }
-  return csv.str();
-}
 
 std::vector<std::string> splitLines(const std::string& text) {
   std::vector<std::string> lines;
@@ -155,7 +141,7 @@ TEST_F(TimeHistoryCsvTest, NumbersAreTheOstreamsToTheByte) {
   history.notes = {"awkward values"};
   for (double x : values) history.appendSample({x, x, -x});
 
-  const std::string expected = formatWithOstream(history);
+  const std::string expected = test::formatWithOstream(history);
   const std::vector<std::string> expected_lines = splitLines(expected);
   const std::vector<std::string> lines = splitLines(formatTimeHistoryCsvText(history));
   ASSERT_EQ(lines.size(), expected_lines.size());
@@ -178,7 +164,7 @@ TEST_F(TimeHistoryCsvTest, StringsKeepWritingNonFiniteValuesAsTheOstreamDid) {
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (double x : {nan, -nan, inf, -inf}) history.appendSample({0.0, x});
-  EXPECT_EQ(formatTimeHistoryCsvText(history), formatWithOstream(history));
+  EXPECT_EQ(formatTimeHistoryCsvText(history), test::formatWithOstream(history));
 }
 
 TEST_F(TimeHistoryCsvTest, WrittenFileReadsBackTo10Digits) {
@@ -207,7 +193,7 @@ TEST_F(TimeHistoryCsvTest, LinesLongerThanTheBuffer) {
   const TimeHistory history = makeHistory(3, 80000);  // lines of about 1.3 MB
   const std::string path = pathOf("wide.csv");
   writeTimeHistoryCsv(path, history);
-  EXPECT_TRUE(test::readText(path) == formatWithOstream(history));
+  EXPECT_TRUE(test::readText(path) == test::formatWithOstream(history));
   const TimeHistory back = readTimeHistoryCsv(path);
   EXPECT_EQ(back.names, history.names);
   EXPECT_NEAR(back.columns[80000][2], history.columns[80000][2], 1e-6);  // 377.7...
@@ -220,13 +206,13 @@ TEST_F(TimeHistoryCsvTest, WritesTheSelectedColumnsAfterTime) {
   TimeHistory some;
   some.names = {"time_s", "c2", "c0"};
   some.columns = {history.columns[0], history.columns[3], history.columns[1]};
-  EXPECT_EQ(test::readText(path), formatWithOstream(some));
+  EXPECT_EQ(test::readText(path), test::formatWithOstream(some));
   writeTimeHistoryCsv(path, history, {2, 0});  // time_s first, and once
   EXPECT_EQ(splitLines(test::readText(path))[0], "time_s,c1");
   writeTimeHistoryCsv(path, history, {0});
   EXPECT_EQ(splitLines(test::readText(path))[1], "0");
   writeTimeHistoryCsv(path, history);
-  EXPECT_TRUE(test::readText(path) == formatWithOstream(history));
+  EXPECT_TRUE(test::readText(path) == test::formatWithOstream(history));
 
   fs::remove(path);
   EXPECT_THROW(writeTimeHistoryCsv(path, history, {1, 5}), std::out_of_range);
@@ -245,7 +231,7 @@ TEST_F(TimeHistoryCsvTest, ThreadsWritingOneFileLeaveOneOfTheirFilesWhole) {
   EXPECT_EQ(listFiles(), std::vector<std::string>{"run.csv"});
   const std::string text = test::readText(path);
   EXPECT_TRUE(std::any_of(histories.begin(), histories.end(), [&](const TimeHistory& history) {
-    return text == formatWithOstream(history);
+    return text == test::formatWithOstream(history);
   }));
 }
 

@@ -9,23 +9,16 @@
 #include "model/model_error.h"
 #include "model/model_loader.h"
 #include "study/study_runner.h"
+#include "support/short_study.h"
 #include "support/test_paths.h"
 
 namespace railsim {
 namespace {
 
 StudyDescription makeStudy() {
-  StudyDescription study;
-  study.path = "test";
-  study.vehicle_path = test::sourcePath("models/config1.urdf");
-  study.speeds_m_s = {80 / 3.6, 200 / 3.6};
-  study.simulation.duration_s = 4.0;
-  study.settle_s = 1.0;
-  study.psd_segment = 512;
-  study.track.track = "fra-class-6";
+  StudyDescription study = test::makeShortStudy("fra-class-6", {80, 200});
   study.track.longest_wavelength_m = 200.0;
   study.histories = HistoryOutput::kNone;
-  study.runs.push_back({"Passive", std::nullopt, -1, 0});
   return study;
 }
 

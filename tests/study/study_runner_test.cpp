@@ -10,6 +10,7 @@
 #include "io/time_history_csv.h"
 #include "model/model_loader.h"
 #include "study/study_tables.h"
+#include "support/short_study.h"
 #include "support/test_paths.h"
 
 namespace railsim {
@@ -20,15 +21,7 @@ namespace fs = std::filesystem;
 class StudyRunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    study_.path = "test";
-    study_.title = "test";
-    study_.vehicle_path = test::sourcePath("models/config1.urdf");
-    study_.speeds_m_s = {80 / 3.6, 160 / 3.6};
-    study_.simulation.duration_s = 4.0;
-    study_.settle_s = 1.0;
-    study_.psd_segment = 512;
-    study_.track.track = "ore-b176-low";
-    study_.runs.push_back({"Passive", std::nullopt, -1, 0});
+    study_ = test::makeShortStudy("ore-b176-low", {80, 160});
     for (double kpc : {0.5, 1.0}) {
       ControlRequest request;
       request.controller = std::string(RAILSIM_PLUGIN_DIR) + "/librailsim_skyhook.so";
