@@ -28,6 +28,19 @@ if(RAILSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer (cmake -DRAILSIM_FUZZ=ON with CXX=clang++): only the fuzz targets of tests/fuzz and the
+# libraries they test are configured; ./setup.sh fuzz builds them into build-fuzz and runs them.
+option(RAILSIM_FUZZ "Build the libFuzzer targets (clang) instead of the project" OFF)
+if(RAILSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RAILSIM_FUZZ needs clang: configure with CXX=clang++")
+  endif()
+  set(CMAKE_CXX_FLAGS_OPTIMIZED "-O1 -g" CACHE STRING "" FORCE)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
@@ -44,6 +57,10 @@ enable_testing()
 
 add_subdirectory(src)
 add_subdirectory(plugins)
+if(RAILSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(tests)
 add_subdirectory(examples)
 add_subdirectory(benchmarks)

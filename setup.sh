@@ -4,12 +4,13 @@
 #   ./setup.sh run    the thesis's section-5.1 study, studies/section_5_1.toml
 #   ./setup.sh test   the whole test suite with ctest
 #   ./setup.sh sanitize   the fast tests built with ASan and UBSan (build-sanitize/)
+#   ./setup.sh fuzz   the libFuzzer targets, built with clang (build-fuzz/), 100 000 runs each
 set -euo pipefail
 cd "$(dirname "$0")"
 
 job="${1:-}"
-if [[ "$job" != run && "$job" != test && "$job" != sanitize ]]; then
-  echo "usage: ./setup.sh run|test|sanitize" >&2
+if [[ "$job" != run && "$job" != test && "$job" != sanitize && "$job" != fuzz ]]; then
+  echo "usage: ./setup.sh run|test|sanitize|fuzz" >&2
   exit 2
 fi
 
@@ -17,6 +18,8 @@ fi
 packages=(g++ make cmake pkg-config libeigen3-dev libsimbody-dev liburdfdom-dev libtinyxml-dev
           libtinyxml2-dev libconsole-bridge-dev libgtest-dev libbenchmark-dev libfftw3-dev
           libtomlplusplus-dev)
+# libFuzzer and the sanitizer runtimes come with clang.
+[[ "$job" == fuzz ]] && packages+=(clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -33,9 +36,16 @@ if [[ "$job" == sanitize ]]; then
   # the examples, which take minutes under the sanitizers: about 80 s here.
   cmake -S . -B build-sanitize -DRAILSIM_SANITIZE=ON
   cmake --build build-sanitize -j "$(nproc)" --target railsim railsim_tests railsim_plugins \
-    railsim_broken_plugins bounce_hook
+    railsim_broken_plugins bounce_hook railsim_fuzz_targets
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "validate_|study_|example_"
+  exit 0
+fi
+
+if [[ "$job" == fuzz ]]; then
+  CXX=clang++ cmake -S . -B build-fuzz -DRAILSIM_FUZZ=ON
+  cmake --build build-fuzz -j "$(nproc)" --target railsim_fuzz_targets
+  ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)"
   exit 0
 fi
 

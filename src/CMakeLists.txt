@@ -12,6 +12,7 @@ add_library(railsim_core STATIC
   track/measured_profile.cpp
   track/track_input.cpp
   run/vehicle_layout.cpp
+  run/engine.cpp
   run/time_history.cpp
   run/simulation_options.cpp
   run/controller_plugin.cpp
@@ -56,17 +57,23 @@ target_link_libraries(railsim_simbody PUBLIC railsim_core ${Simbody_LIBRARIES})
 add_library(railsim_engines STATIC engines/make_engine.cpp)
 target_link_libraries(railsim_engines PUBLIC railsim_simbody)
 
-# Studies (thesis chapter 5): study files, the runner over worker threads, the tables.
-add_library(railsim_study STATIC
+# Study files and the names of their runs: no engine, so the fuzz targets (tests/fuzz) link them
+# alone.
+add_library(railsim_study_file STATIC
   study/toml_reader.cpp
+  study/run_naming.cpp
   study/study_file.cpp
+)
+target_link_libraries(railsim_study_file PUBLIC railsim_core tomlplusplus::tomlplusplus)
+
+# Studies (thesis chapter 5): the runner over worker threads, the tables, the calibrations.
+add_library(railsim_study STATIC
   study/study_results.cpp
   study/study_runner.cpp
   study/study_tables.cpp
   study/study_calibration.cpp
 )
-target_link_libraries(railsim_study PUBLIC railsim_engines tomlplusplus::tomlplusplus
-                      Threads::Threads)
+target_link_libraries(railsim_study PUBLIC railsim_study_file railsim_engines Threads::Threads)
 
 add_executable(railsim
   cli/main.cpp

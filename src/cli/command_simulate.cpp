@@ -15,7 +15,7 @@
 #include "model/model_loader.h"
 #include "run/engine.h"
 #include "run/time_history.h"
-#include "study/study_runner.h"
+#include "study/run_naming.h"
 
 namespace railsim {
 namespace {

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "io/atomic_file.h"
@@ -83,9 +84,9 @@ void checkFinite(const std::string& path, const TimeHistory& history,
   const double time = history.columns[0][first];
   // A result with a non-finite value is a run that went wrong (exit status 3), not a file to keep.
   throw SimulationError(path + ": cannot write: channel " + history.names[channel] + " is " +
-                           numberText(history.columns[channel][first]) +
-                           (std::isfinite(time) ? " at time_s = " + numberText(time)
-                                                : " at sample " + std::to_string(first)));
+                        numberText(history.columns[channel][first]) +
+                        (std::isfinite(time) ? " at time_s = " + numberText(time)
+                                             : " at sample " + std::to_string(first)));
 }
 
 // Formats the CSV into a buffer handed to `flush` whenever it fills, so that a file is written
@@ -141,7 +142,8 @@ void formatCsv(const TimeHistory& history, const std::vector<size_t>& order, Flu
 // does), read through one buffer that grows only for a line longer than it.
 class LineReader {
  public:
-  explicit LineReader(int fd) : fd_(fd), buffer_(kBufferBytes) {}
+  // A small file gets a buffer of its own size (the buffer grows for a line that does not fit).
+  explicit LineReader(int fd) : fd_(fd), buffer_(getBufferSize(fd)) {}
 
   bool next(std::string_view& line) {
     for (;;) {
@@ -163,6 +165,12 @@ class LineReader {
   }
 
  private:
+  static size_t getBufferSize(int fd) {
+    struct stat info;
+    if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) return kBufferBytes;
+    return std::clamp(static_cast<size_t>(info.st_size) + 1, size_t{4096}, kBufferBytes);
+  }
+
   void fill() {
     std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
     end_ -= begin_;

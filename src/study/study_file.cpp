@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "model/model_error.h"
-#include "study/study_runner.h"
+#include "study/run_naming.h"
 #include "study/toml_reader.h"
 #include "track/track_spectrum.h"
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "study/run_naming.h"
 #include "study/study_results.h"
 
 namespace railsim {
@@ -34,13 +35,6 @@ class StudyInterrupted : public std::runtime_error {
  private:
   int signal_;
 };
-
-// "history_<run slug>_<speed>.csv"; see getRunSlug and getSpeedTag.
-std::string getHistoryFileName(const StudyRun& run, double speed_m_s);
-// The label in lower case with every run of other characters than [a-z0-9.] as one '_'.
-std::string getRunSlug(const StudyRun& run);
-// "80kmh", "80.5kmh": the speed in km/h to 0.1 km/h.
-std::string getSpeedTag(double speed_m_s);
 
 // controls[r] is the resolved control of study.runs[r] (nullopt for the passive run). After a
 // failure no new pair starts; once every worker has stopped, the error of the first failed pair
