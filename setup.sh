@@ -32,13 +32,13 @@ if (( ${#missing[@]} > 0 )); then
 fi
 
 if [[ "$job" == sanitize ]]; then
-  # Every test but the engine cross-validations (validate_*), the shipped studies (study_*) and
-  # the examples, which take minutes under the sanitizers: about 80 s here.
+  # Every test but the engine cross-validations (validate_*), the shipped studies (study_*), the
+  # examples and the long-run invariants, which take minutes under the sanitizers: about 80 s here.
   cmake -S . -B build-sanitize -DRAILSIM_SANITIZE=ON
   cmake --build build-sanitize -j "$(nproc)" --target railsim railsim_tests railsim_plugins \
     railsim_broken_plugins bounce_hook railsim_fuzz_targets
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "validate_|study_|example_"
+    ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "validate_|study_|example_|LongRunInvariants"
   exit 0
 fi
 

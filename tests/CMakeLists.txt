@@ -24,6 +24,7 @@ add_executable(railsim_tests
   run/controlled_engines_test.cpp
   run/sampled_control_test.cpp
   run/element_damper_force_test.cpp
+  run/long_run_invariants_test.cpp
   simbody/semi_active_damper_test.cpp
   io/time_history_csv_test.cpp
   study/study_file_test.cpp

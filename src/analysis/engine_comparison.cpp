@@ -1,5 +1,7 @@
 #include "analysis/engine_comparison.h"
 
+#include "analysis/spectrum.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -40,6 +42,19 @@ std::vector<ChannelDifference> compareHistories(const TimeHistory& reference,
     differences.push_back(d);
   }
   return differences;
+}
+
+RmsDifference findWorstRmsDifference(const TimeHistory& reference, const TimeHistory& other,
+                                     const std::vector<std::string>& names) {
+  RmsDifference worst;
+  for (const std::string& name : names) {
+    const int r = reference.findChannel(name), o = other.findChannel(name);
+    if (r < 0 || o < 0) throw std::invalid_argument("no channel " + name + " to compare");
+    const double a = calcRms(reference.columns[r]), b = calcRms(other.columns[o]);
+    const double diff = a > 0.0 ? std::abs(b - a) / a : std::abs(b);
+    if (diff >= worst.relative_difference) worst = {name, diff};
+  }
+  return worst;
 }
 
 }  // namespace railsim

@@ -24,13 +24,7 @@
 namespace railsim {
 namespace {
 
-constexpr double kEigenvalueLimit = 1e-6;
-constexpr double kHarmonicLimit = 1e-3;
-constexpr double kHistoryLimit = 1e-4;
 constexpr double kSpeed_m_s = 100.0 / 3.6;
-// Accuracy asked of Simbody's integrator for the comparisons (relative to 1 mm).
-constexpr double kHarmonicAccuracy = 1e-7;
-constexpr double kHistoryAccuracy = 1e-9;
 
 std::string scientific(double value) {
   std::ostringstream text;
@@ -62,8 +56,9 @@ bool checkEigenvalues(const StateSpaceModel& model, const VehicleDescription& ve
         << std::noshowpos << "   rel. diff " << scientific(it->relative_difference) << "\n";
   }
   out << "  largest relative difference " << scientific(worst) << " (limit "
-      << scientific(kEigenvalueLimit) << "): " << verdict(worst <= kEigenvalueLimit) << "\n\n";
-  return worst <= kEigenvalueLimit;
+      << scientific(ValidateLimits::kEigenvalue)
+      << "): " << verdict(worst <= ValidateLimits::kEigenvalue) << "\n\n";
+  return worst <= ValidateLimits::kEigenvalue;
 }
 
 // Excitation frequencies: 0.5 Hz, every oscillatory mode between 0.5 and 30 Hz, and 30 Hz.
@@ -116,7 +111,7 @@ bool checkHarmonics(const StateSpaceModel& model, const VehicleDescription& vehi
     const double period = 1.0 / f;
     options.output_interval_s = period / 40.0;
     options.duration_s = (std::ceil(settle_s / period) + std::max(4.0, std::ceil(f))) * period;
-    options.accuracy = kHarmonicAccuracy;
+    options.accuracy = ValidateLimits::kHarmonicAccuracy;
     const TimeHistory history =
         makeEngine(EngineKind::kSimbody, VehicleLayout(vehicle))->simulate(track, options);
     std::vector<double> t;
@@ -144,8 +139,9 @@ bool checkHarmonics(const StateSpaceModel& model, const VehicleDescription& vehi
         << scientific(amplitude_ss[worst_k]) << std::setw(12) << scientific(worst) << "\n";
   }
   out << "  largest relative difference " << scientific(worst_all) << " (limit "
-      << scientific(kHarmonicLimit) << "): " << verdict(worst_all <= kHarmonicLimit) << "\n\n";
-  return worst_all <= kHarmonicLimit;
+      << scientific(ValidateLimits::kHarmonic)
+      << "): " << verdict(worst_all <= ValidateLimits::kHarmonic) << "\n\n";
+  return worst_all <= ValidateLimits::kHarmonic;
 }
 
 // Both engines' time histories for the same inputs, every channel against its peak.
@@ -168,7 +164,7 @@ bool checkHistories(const StateSpaceModel& model, const VehicleDescription& vehi
     const ProfileExcitation track(input.profile, kSpeed_m_s, calcWheelsetOffsets(vehicle));
     SimulationOptions options;
     options.duration_s = input.duration_s;
-    options.accuracy = kHistoryAccuracy;
+    options.accuracy = ValidateLimits::kHistoryAccuracy;
     const TimeHistory reference =
         makeEngine(EngineKind::kStateSpace, model.getLayout())->simulate(track, options);
     const TimeHistory other =
@@ -183,17 +179,15 @@ bool checkHistories(const StateSpaceModel& model, const VehicleDescription& vehi
         << scientific(worst->relative_difference) << "\n";
   }
   out << "  largest relative difference " << scientific(worst_all) << " (limit "
-      << scientific(kHistoryLimit) << "): " << verdict(worst_all <= kHistoryLimit) << "\n\n";
-  return worst_all <= kHistoryLimit;
+      << scientific(ValidateLimits::kHistory)
+      << "): " << verdict(worst_all <= ValidateLimits::kHistory) << "\n\n";
+  return worst_all <= ValidateLimits::kHistory;
 }
 
 // Both controlled engines on the same random track: every channel's history against its peak and
 // every coordinate's RMS (the controller sees each engine's own measurements, so a difference
 // that flipped a switching decision would show here).
-constexpr double kControlledHistoryLimit = 1e-3;
-constexpr double kControlledRmsLimit = 5e-3;
 constexpr double kControlledSpeed_m_s = 130.0 / 3.6;
-constexpr double kControlledAccuracy = 1e-7;
 
 bool checkControlledHistories(const VehicleDescription& vehicle, const ControlOptions& control,
                               std::ostream& out) {
@@ -202,7 +196,7 @@ bool checkControlledHistories(const VehicleDescription& vehicle, const ControlOp
   const ProfileExcitation track(profile, kControlledSpeed_m_s, calcWheelsetOffsets(vehicle));
   SimulationOptions options;
   options.duration_s = 10.0;
-  options.accuracy = kControlledAccuracy;
+  options.accuracy = ValidateLimits::kControlledAccuracy;
   const TimeHistory reference =
       makeEngine(EngineKind::kStateSpace, layout)->simulate(track, options, &control);
   const TimeHistory other =
@@ -216,20 +210,18 @@ bool checkControlledHistories(const VehicleDescription& vehicle, const ControlOp
   });
   out << "  time histories: worst channel " << worst->channel << ", peak "
       << scientific(worst->peak) << ", max |Simbody - state-space| / peak "
-      << scientific(worst->relative_difference) << " (limit " << scientific(kControlledHistoryLimit)
-      << "): " << verdict(worst->relative_difference <= kControlledHistoryLimit) << "\n";
-  double worst_rms = 0.0;
-  std::string worst_coordinate;
-  for (const Coordinate& c : layout.getFreeCoordinates()) {
-    const int k = reference.findChannel(c.name);
-    const double a = calcRms(reference.columns[k]), b = calcRms(other.columns[k]);
-    const double diff = a > 0.0 ? std::abs(b - a) / a : std::abs(b);
-    if (diff >= worst_rms) worst_rms = diff, worst_coordinate = c.name;
-  }
-  out << "  coordinate RMS: worst " << worst_coordinate << ", relative difference "
-      << scientific(worst_rms) << " (limit " << scientific(kControlledRmsLimit)
-      << "): " << verdict(worst_rms <= kControlledRmsLimit) << "\n\n";
-  return worst->relative_difference <= kControlledHistoryLimit && worst_rms <= kControlledRmsLimit;
+      << scientific(worst->relative_difference) << " (limit "
+      << scientific(ValidateLimits::kControlledHistory)
+      << "): " << verdict(worst->relative_difference <= ValidateLimits::kControlledHistory) << "\n";
+  std::vector<std::string> coordinates;
+  for (const Coordinate& c : layout.getFreeCoordinates()) coordinates.push_back(c.name);
+  const RmsDifference rms = findWorstRmsDifference(reference, other, coordinates);
+  out << "  coordinate RMS: worst " << rms.channel << ", relative difference "
+      << scientific(rms.relative_difference) << " (limit "
+      << scientific(ValidateLimits::kControlledRms)
+      << "): " << verdict(rms.relative_difference <= ValidateLimits::kControlledRms) << "\n\n";
+  return worst->relative_difference <= ValidateLimits::kControlledHistory &&
+         rms.relative_difference <= ValidateLimits::kControlledRms;
 }
 
 }  // namespace
