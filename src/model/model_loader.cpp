@@ -189,6 +189,10 @@ class Loader {
     addFramePositions(*model->getRoot(), {0, 0, 0}, frame_positions);
     for (const std::string& name : link_order_) {
       const urdf::LinkConstSharedPtr link = model->getLink(name);
+      if (!link || frame_positions.count(name) == 0)
+        xml_.fail(*link_elements_.at(name), "is not joined to the root link \"" +
+                                                model->getRoot()->name +
+                                                "\" (a joint cycle, or a second tree)");
       Body body;
       body.name = name;
       body.source_line = link_lines_[name];

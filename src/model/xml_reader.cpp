@@ -1,10 +1,13 @@
 #include "model/xml_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+
+#include "model/number_text.h"
 
 namespace railsim {
 namespace {
@@ -48,15 +51,44 @@ std::string XmlReader::requireString(const tinyxml2::XMLElement& element,
   return text;
 }
 
+// A plain decimal number, as urdfdom reads it too: [+-]digits[.digits][(e|E)[+-]digits]; no
+// hexadecimal, no inf or nan, no spaces (urdfdom reads " 3000 " and "0x10" as 0).
+bool isPlainDecimal(const char* text) {
+  const char* c = text;
+  if (*c == '+' || *c == '-') ++c;
+  const char* digits = c;
+  while (std::isdigit(static_cast<unsigned char>(*c))) ++c;
+  bool any = c > digits;
+  if (*c == '.') {
+    const char* fraction = ++c;
+    while (std::isdigit(static_cast<unsigned char>(*c))) ++c;
+    any = any || c > fraction;
+  }
+  if (!any) return false;
+  if (*c == 'e' || *c == 'E') {
+    ++c;
+    if (*c == '+' || *c == '-') ++c;
+    const char* exponent = c;
+    while (std::isdigit(static_cast<unsigned char>(*c))) ++c;
+    if (c == exponent) return false;
+  }
+  return *c == '\0';
+}
+
 double XmlReader::parseNumber(const tinyxml2::XMLElement& element, const char* attribute,
                               const char* text) const {
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text, &end);
-  while (end != nullptr && *end == ' ') ++end;
-  if (end == text || *end != '\0' || !std::isfinite(value) || errno == ERANGE)
-    fail(element, "attribute '" + std::string(attribute) + "' must be a finite number, got \"" +
-                      text + "\"");
+  if (!isPlainDecimal(text))
+    fail(element, "attribute '" + std::string(attribute) +
+                      "' must be a decimal number (no spaces, no hexadecimal), got \"" + text +
+                      "\"");
+  const double value = std::strtod(text, nullptr);
+  // One range for every number of a model (SI units): no vehicle needs more, and it keeps the
+  // matrices built from them finite and their eigenvalues meaningful.
+  const double magnitude = std::abs(value);
+  if (magnitude > kMaxModelNumber || (magnitude > 0.0 && magnitude < kMinModelNumber))
+    fail(element, "attribute '" + std::string(attribute) + "' must be 0 or of magnitude " +
+                      formatNumber(kMinModelNumber) + " to " + formatNumber(kMaxModelNumber) +
+                      " (SI units), got \"" + text + "\"");
   return value;
 }
 

@@ -13,6 +13,10 @@
 
 namespace railsim {
 
+// Every number of a model file is 0 or of a magnitude in [kMinModelNumber, kMaxModelNumber].
+inline constexpr double kMinModelNumber = 1e-9;
+inline constexpr double kMaxModelNumber = 1e12;
+
 class XmlReader {
  public:
   explicit XmlReader(std::string file) : file_(std::move(file)) {}
@@ -25,7 +29,8 @@ class XmlReader {
 
   // The attribute's text; throws if it is missing or empty.
   std::string requireString(const tinyxml2::XMLElement& element, const char* attribute) const;
-  // A finite number; throws if missing, non-numeric, NaN or infinite.
+  // A plain decimal number within the model range; throws if missing, non-numeric, hexadecimal,
+  // NaN, infinite, padded with spaces or out of range.
   double requireNumber(const tinyxml2::XMLElement& element, const char* attribute) const;
   double requirePositive(const tinyxml2::XMLElement& element, const char* attribute) const;
   double requireNonNegative(const tinyxml2::XMLElement& element, const char* attribute) const;

@@ -140,7 +140,9 @@ TEST_F(CliReliabilityTest, AModelOfThousandsOfNestedLinksIsRefusedNotAStackOverf
 
 TEST_F(CliReliabilityTest, ATooStiffModelStopsTheSimbodyRunWithItsStiffestElement) {
   std::string text = test::readText(model_);
-  text = std::regex_replace(text, std::regex("stiffness=\"2400000\""), "stiffness=\"1e15\"");
+  // The stiffest element the model range allows, on a light bogie: about 160 kHz.
+  text = std::regex_replace(text, std::regex("stiffness=\"2400000\""), "stiffness=\"1e12\"");
+  text = std::regex_replace(text, std::regex("<mass value=\"3000\"/>"), "<mass value=\"1\"/>");
   const std::string stiff = (dir_ / "stiff.urdf").string();
   std::ofstream(stiff) << text;
   expectRefused("simulate " + stiff + " --engine simbody --duration 0.1", 3,

@@ -2,6 +2,7 @@
 // each checking the file, the line, the element and what was expected.
 #include "model/model_loader.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,17 +87,47 @@ TEST_F(ModelLoaderTest, MissingAttribute) {
 TEST_F(ModelLoaderTest, NonNumericAttribute) {
   expectError(mutate("stiffness=\"2400000\"", "stiffness=\"stiff\""),
               {"<rail:spring_damper name=\"primary_11\">",
-               "attribute 'stiffness' must be a finite number, got \"stiff\""});
+               "attribute 'stiffness' must be a decimal number (no spaces, no hexadecimal), got "
+               "\"stiff\""});
 }
 
 TEST_F(ModelLoaderTest, NanAttribute) {
-  expectError(mutate("damping=\"5000\"", "damping=\"nan\""),
-              {"primary_11", "attribute 'damping' must be a finite number, got \"nan\""});
+  expectError(
+      mutate("damping=\"5000\"", "damping=\"nan\""),
+      {"primary_11",
+       "attribute 'damping' must be a decimal number (no spaces, no hexadecimal), got \"nan\""});
 }
 
 TEST_F(ModelLoaderTest, InfiniteAttribute) {
   expectError(mutate("<mass value=\"3000\"/>", "<mass value=\"inf\"/>"),
-              {"<mass> in <link name=\"bogie_1\">", "must be a finite number, got \"inf\""});
+              {"<mass> in <link name=\"bogie_1\">",
+               "must be a decimal number (no spaces, no hexadecimal), got \"inf\""});
+}
+
+// urdfdom reads "0x10" and " 3000 " as 0: the loader refuses what urdfdom would misread.
+TEST_F(ModelLoaderTest, HexadecimalOrPaddedNumber) {
+  expectError(mutate("iyy=\"2200\"", "iyy=\"0x10\""),
+              {"<inertia> in <link name=\"bogie_1\">", "'iyy' must be a decimal number", "0x10"});
+  expectError(mutate("<mass value=\"3000\"/>", "<mass value=\" 3000 \"/>"),
+              {"<mass> in <link name=\"bogie_1\">", "must be a decimal number"});
+}
+
+TEST_F(ModelLoaderTest, NumberOutOfTheModelRange) {
+  expectError(mutate("<mass value=\"3000\"/>", "<mass value=\"1e-300\"/>"),
+              {"<mass> in <link name=\"bogie_1\">", "must be 0 or of magnitude 1e-09 to 1e+12"});
+  expectError(mutate("stiffness=\"2400000\"", "stiffness=\"1e308\""),
+              {"primary_11", "'stiffness' must be 0 or of magnitude"});
+  expectError(mutate("stiffness=\"2400000\"", "stiffness=\"1e400\""),
+              {"primary_11", "'stiffness' must be 0 or of magnitude"});
+}
+
+// bogie_1 and wheelset_11 each other's parent: a cycle that the root does not reach.
+TEST_F(ModelLoaderTest, LinkNotJoinedToTheRoot) {
+  const std::string message =
+      loadError(mutate("<parent link=\"carbody\"/><child link=\"bogie_1\"/>",
+                       "<parent link=\"wheelset_11\"/><child link=\"bogie_1\"/>"));
+  EXPECT_THAT(message, ::testing::HasSubstr(": is not joined to the root link \"carbody\""));
+  EXPECT_THAT(message, ::testing::HasSubstr("(a joint cycle, or a second tree)"));
 }
 
 TEST_F(ModelLoaderTest, NonPositiveMass) {
