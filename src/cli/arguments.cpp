@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "model/number_text.h"
+
 namespace railsim {
 
 Arguments::Arguments(const std::vector<std::string>& words,
@@ -15,7 +17,10 @@ Arguments::Arguments(const std::vector<std::string>& words,
       continue;
     }
     if (known_options.count(word) == 0) throw UsageError("unknown option " + word);
-    if (i + 1 >= words.size()) throw UsageError("option " + word + " needs a value");
+    if (i + 1 >= words.size() || words[i + 1].rfind("--", 0) == 0)
+      throw UsageError("option " + word + " needs a value");
+    if (options_.count(word) && kRepeatable.count(word) == 0)
+      throw UsageError("option " + word + " is given twice");
     options_[word] = words[++i];
     all_[word].push_back(words[i]);
   }
@@ -44,43 +49,51 @@ int Arguments::getInt(const std::string& option, int fallback, int min, int max)
 
 namespace {
 
+// A decimal number: no leading spaces, no hexadecimal, no inf or nan.
 bool parseNumber(const std::string& text, double& value) {
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
-  return !text.empty() && *end == '\0' && std::isfinite(value);
+  return *end == '\0' && std::isfinite(value);
 }
 
 }  // namespace
 
-double Arguments::getNumber(const std::string& option, double fallback) const {
+double Arguments::getNumber(const std::string& option, double fallback, double min,
+                            double max) const {
   if (!has(option)) return fallback;
   double value = 0.0;
-  if (!parseNumber(get(option), value))
-    throw UsageError("option " + option + " expects a number, got \"" + get(option) + "\"");
+  if (!parseNumber(get(option), value) || value < min || value > max)
+    throw UsageError("option " + option + " expects a number from " + formatNumber(min) + " to " +
+                     formatNumber(max) + ", got \"" + get(option) + "\"");
   return value;
 }
 
-double Arguments::getPositive(const std::string& option, double fallback) const {
-  const double value = getNumber(option, fallback);
-  if (!(value > 0.0))
-    throw UsageError("option " + option + " expects a positive number, got \"" + get(option) +
-                     "\"");
+double Arguments::getPositive(const std::string& option, double fallback, double max) const {
+  if (!has(option)) return fallback;
+  double value = 0.0;
+  if (!parseNumber(get(option), value) || !(value > 0.0) || value > max)
+    throw UsageError("option " + option + " expects a positive number up to " + formatNumber(max) +
+                     ", got \"" + get(option) + "\"");
   return value;
 }
 
 std::vector<double> Arguments::getPositiveList(const std::string& option,
-                                               const std::string& fallback) const {
+                                               const std::string& fallback, double max) const {
   const std::string text = get(option, fallback);
   std::vector<double> values;
-  std::istringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
+  size_t begin = 0;
+  for (;;) {  // every item between commas, the empty ones too ("1,,2", "100,")
+    const size_t comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma - begin);
     double value = 0.0;
-    if (!parseNumber(item, value) || !(value > 0.0))
-      throw UsageError("option " + option +
-                       " expects positive numbers separated by commas, got \"" + text + "\"");
+    if (!parseNumber(item, value) || !(value > 0.0) || value > max)
+      throw UsageError("option " + option + " expects positive numbers up to " + formatNumber(max) +
+                       " separated by commas, got \"" + text + "\"");
     values.push_back(value);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
   }
-  if (values.empty()) throw UsageError("option " + option + " expects a value");
   return values;
 }
 

@@ -65,7 +65,7 @@ int calibrateKpc(const Arguments& args, std::ostream& out) {
   LoadOptions load;
   load.bending_modes = study.bending_modes;
   const VehicleDescription vehicle = loadVehicle(study.vehicle_path, load);
-  const double target = args.getPositive("--ratio", 1.0);
+  const double target = args.getNumber("--ratio", 1.0, 0.01, 100.0);
   KpcFit fit;
   try {
     fit = fitKpc(study, vehicle, args.get("--run"), target, getJobs(args));

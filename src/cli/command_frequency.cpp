@@ -45,13 +45,16 @@ int runFrfCommand(const std::vector<std::string>& words, std::ostream& out) {
         "(speed varied)");
   const VehicleDescription vehicle = loadForCommand(args, "frf");
   const StateSpaceModel model(vehicle);
-  const double f_min = args.getPositive("--fmin", 0.1), f_max = args.getPositive("--fmax", 30.0);
+  const double f_min = args.getPositive("--fmin", 0.1, kMaxFrequency_Hz),
+               f_max = args.getPositive("--fmax", 30.0, kMaxFrequency_Hz);
   const int n = args.getInt("--points", 600, 2, 1000000);
   if (f_min >= f_max) throw UsageError("--fmin must be below --fmax");
   const std::vector<SweepPoint> points =
       args.has("--speed")
-          ? makeWavelengthSweep(args.getPositive("--speed", 0) / 3.6, f_min, f_max, n)
-          : makeSpeedSweep(args.getPositive("--wavelength", 0), f_min, f_max, n);
+          ? makeWavelengthSweep(args.getPositive("--speed", 0, kMaxSpeed_km_h) / 3.6, f_min, f_max,
+                                n)
+          : makeSpeedSweep(args.getNumber("--wavelength", 0, kMinWavelength_m, kMaxWavelength_m),
+                           f_min, f_max, n);
   const FrequencySweep sweep = calcFrequencySweep(model, vehicle, points);
 
   out << "railsim frf " << args.positional()[0] << ": response per metre of track amplitude, "
@@ -136,9 +139,9 @@ int runAirSpringCommand(const std::vector<std::string>& words, std::ostream& out
                                 [](auto& e) { return e.kind == ElementKind::kNishimuraAirSpring; });
   if (air == vehicle.elements.end())
     throw ModelError(args.positional()[0] + ":0: no <rail:nishimura_air_spring> in the model");
-  const double f_max = args.getPositive("--fmax", 40.0);
+  const double f_max = args.getPositive("--fmax", 40.0, kMaxFrequency_Hz);
   const int n = args.getInt("--points", 401, 2, 1000000);
-  const std::vector<double> factors = args.getPositiveList("--damping-factors", "0.5,1,2");
+  const std::vector<double> factors = args.getPositiveList("--damping-factors", "0.5,1,2", 1e3);
 
   out << "railsim airspring " << args.positional()[0] << ": element \"" << air->name
       << "\", H = F / dL = k_eq + j W c_eq (eq. 3.4.3-3.4.5)\n\n";

@@ -13,25 +13,32 @@
 #include "io/atomic_file.h"
 #include "io/time_history_csv.h"
 #include "model/model_error.h"
+#include "model/number_text.h"
 
 namespace railsim {
 namespace {
 
-// The channels named by --channels (default: all but time), as column indices.
+// The channels named by --channels (default: all but time), as column indices; at least one.
 std::vector<size_t> selectChannels(const Arguments& args, const TimeHistory& history,
                                    const std::string& path) {
   std::vector<size_t> columns;
   if (!args.has("--channels")) {
     for (size_t c = 1; c < history.names.size(); ++c) columns.push_back(c);
+    if (columns.empty()) throw ModelError(path + ":1: no channel besides time_s");
     return columns;
   }
-  std::istringstream list(args.get("--channels"));
-  for (std::string name; std::getline(list, name, ',');) {
+  const std::string list = args.get("--channels");
+  size_t begin = 0;
+  for (;;) {  // every name between commas, the empty ones too
+    const size_t comma = list.find(',', begin);
+    const std::string name = list.substr(begin, comma - begin);
+    if (name.empty()) throw UsageError("--channels expects channel names separated by commas");
     const int c = history.findChannel(name);
     if (c <= 0) throw ModelError(path + ":1: no channel \"" + name + "\" in the header");
     columns.push_back(static_cast<size_t>(c));
+    if (comma == std::string::npos) return columns;
+    begin = comma + 1;
   }
-  return columns;
 }
 
 // Index of the first sample at or after the settling time.
@@ -50,12 +57,12 @@ int runPsdCommand(const std::vector<std::string>& words, std::ostream& out) {
   const std::string& path = args.positional()[0];
   const TimeHistory history = readTimeHistoryCsv(path);
   const std::vector<size_t> columns = selectChannels(args, history, path);
-  const double settle = args.getNumber("--settle", 0.0);
+  const double settle = args.getNumber("--settle", 0.0, 0.0, 1e7);
   const size_t first = firstAfter(history, settle);
   const double rate = 1.0 / (history.columns[0][first + 1] - history.columns[0][first]);
   WelchOptions welch;
   welch.segment_length = static_cast<size_t>(args.getInt("--segment", 1024, 2, 1 << 24));
-  welch.overlap = args.getNumber("--overlap", 0.5);
+  welch.overlap = args.getNumber("--overlap", 0.5, 0.0, 0.99);
   const std::string window = args.get("--window", "hann");
   if (window != "hann" && window != "rectangular")
     throw UsageError("--window expects hann or rectangular");
@@ -104,7 +111,7 @@ int runCompareCommand(const std::vector<std::string>& words, std::ostream& out) 
   const std::string &passive_path = args.positional()[0], &controlled_path = args.positional()[1];
   const TimeHistory passive = readTimeHistoryCsv(passive_path);
   const TimeHistory controlled = readTimeHistoryCsv(controlled_path);
-  const double settle = args.getNumber("--settle", 0.0);
+  const double settle = args.getNumber("--settle", 0.0, 0.0, 1e7);
   const size_t first_p = firstAfter(passive, settle), first_c = firstAfter(controlled, settle);
   // A passive and a controlled run have different channels (the dampers' own, the passive
   // dampers' forces): compare those they share, or those asked for, which both must have.
@@ -118,6 +125,16 @@ int runCompareCommand(const std::vector<std::string>& words, std::ostream& out) 
   }
   if (columns.empty())
     throw ModelError(controlled_path + ":1: no channel in common with " + passive_path);
+  // The same samples after the settling time: RMS over different windows is no comparison.
+  const double step_p = passive.columns[0][1] - passive.columns[0][0],
+               step_c = controlled.columns[0][1] - controlled.columns[0][0];
+  if (std::abs(step_p - step_c) > 1e-6 * step_p ||
+      passive.getNumSamples() - first_p != controlled.getNumSamples() - first_c)
+    throw ModelError(
+        controlled_path + ":0: " + std::to_string(controlled.getNumSamples() - first_c) +
+        " samples every " + formatNumber(step_c) + " s after --settle, but " + passive_path +
+        " has " + std::to_string(passive.getNumSamples() - first_p) + " every " +
+        formatNumber(step_p) + " s: compare runs of the same duration and interval");
   out << "railsim compare: RMS after " << settle << " s, variation = (rms_P - rms_C) / rms_P\n\n";
   out << std::left << std::setw(30) << "channel" << std::right << std::setw(16) << "rms passive"
       << std::setw(16) << "rms controlled" << std::setw(14) << "variation %"
@@ -126,8 +143,12 @@ int runCompareCommand(const std::vector<std::string>& words, std::ostream& out) 
     const double p = calcRms(passive.columns[c], first_p),
                  q = calcRms(controlled.columns[controlled.findChannel(passive.names[c])], first_c);
     out << std::left << std::setw(30) << passive.names[c] << std::right << std::setprecision(6)
-        << std::setw(16) << p << std::setw(16) << q << std::setw(14) << std::setprecision(4)
-        << calcVariationPercent(p, q) << "\n";
+        << std::setw(16) << p << std::setw(16) << q << std::setw(14) << std::setprecision(4);
+    if (p > 0.0)
+      out << calcVariationPercent(p, q) << "\n";
+    else
+      out << "-"
+          << "\n";  // no variation of a channel that is zero in the passive run
   }
   return 0;
 }

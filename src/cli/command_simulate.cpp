@@ -70,9 +70,9 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   if (args.positional().size() != 1) throw UsageError("simulate expects one MODEL file");
   const EngineKind engine = getEngine(args);
   SimulationOptions options;
-  options.duration_s = args.getPositive("--duration", 5.0);
-  options.output_interval_s = args.getPositive("--dt", 1e-3);
-  options.accuracy = args.getPositive("--accuracy", options.accuracy);
+  options.duration_s = args.getPositive("--duration", 5.0, 1e7);
+  options.output_interval_s = args.getPositive("--dt", 1e-3, 1.0);
+  options.accuracy = args.getPositive("--accuracy", options.accuracy, 0.1);
   options.substeps = args.getInt("--substeps", options.substeps, 1, 1000);
   const std::vector<double> speeds = getSpeeds(args);
   const std::vector<std::string> csv_paths = planCsvFiles(args, speeds);

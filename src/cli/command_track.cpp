@@ -69,8 +69,8 @@ int runProfileCommand(const std::vector<std::string>& words, std::ostream& out) 
   if (!args.positional().empty()) throw UsageError("profile takes no positional argument");
   if (!args.has("--csv")) throw UsageError("profile needs --csv FILE");
   const std::shared_ptr<const TrackProfile> profile = makeNamedProfile(args);
-  const double length = args.getPositive("--length", 1000.0);
-  const double spacing = args.getPositive("--spacing", 0.05);
+  const double length = args.getPositive("--length", 1000.0, 1e6);
+  const double spacing = args.getPositive("--spacing", 0.05, 100.0);
   const long n = std::lround(length / spacing);
   if (n < 1 || n >= 10000000) throw UsageError("--length / --spacing must give 2 to 1e7 points");
   std::ostringstream csv;

@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
   railsim::protectInputs(inputs);
   railsim::installTemporaryFileCleanup();
   try {
+    // A file output that cannot be written is refused before the run, not after it.
+    for (size_t i = 0; i + 1 < rest.size(); ++i)
+      if (rest[i] == "--csv") railsim::checkOutputPath(rest[i + 1]);
     if (words[0] == "modes") return railsim::runModesCommand(rest, std::cout);
     if (words[0] == "simulate") return railsim::runSimulateCommand(rest, std::cout);
     if (words[0] == "study") return railsim::runStudyCommand(rest, std::cout);

@@ -10,6 +10,8 @@
 namespace railsim {
 namespace {
 
+constexpr double kMaxParameter = 1e12;  // a controller's gain or threshold, SI units
+
 // NAME=VALUE pairs from every --param, each possibly a comma-separated list.
 std::map<std::string, double> getParameters(const Arguments& args) {
   std::map<std::string, double> given;
@@ -23,8 +25,9 @@ std::map<std::string, double> getParameters(const Arguments& args) {
       const bool printable =
           std::all_of(item.begin(), item.end(), [](unsigned char c) { return std::isprint(c); });
       if (equals == 0 || equals == std::string::npos || value.empty() || *end != '\0' ||
-          !std::isfinite(number) || !printable)
-        throw UsageError("--param expects NAME=VALUE with a finite number, got \"" + item + "\"");
+          !std::isfinite(number) || std::abs(number) > kMaxParameter || !printable)
+        throw UsageError("--param expects NAME=VALUE with a number of magnitude up to " +
+                         formatNumber(kMaxParameter) + ", got \"" + item + "\"");
       if (!given.emplace(item.substr(0, equals), number).second)
         throw UsageError("--param gives \"" + item.substr(0, equals) + "\" twice");
     }
@@ -58,11 +61,11 @@ std::optional<ControlOptions> getControlOptions(const Arguments& args) {
   if (name.empty()) throw UsageError("--controller expects passive, a plugin name or a path");
   ControlRequest request;
   request.controller = name;
-  request.kpc = args.getPositive("--kpc", request.kpc);
-  request.sample_time_s = args.getPositive("--sample-time", request.sample_time_s);
+  request.kpc = args.getPositive("--kpc", request.kpc, 1e3);
+  request.sample_time_s = args.getPositive("--sample-time", request.sample_time_s, 1.0);
   if (args.has("--accel-filter"))
-    request.acceleration_filter_Hz = args.getPositive("--accel-filter", 1.0);
-  if (args.has("--tau")) request.time_constant_s = args.getPositive("--tau", 1.0);
+    request.acceleration_filter_Hz = args.getPositive("--accel-filter", 1.0, 1e4);
+  if (args.has("--tau")) request.time_constant_s = args.getPositive("--tau", 1.0, 100.0);
   request.parameters = getParameters(args);
   return makeControlOptions(request);
 }

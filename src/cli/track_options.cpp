@@ -7,18 +7,13 @@
 
 namespace railsim {
 std::vector<double> getSpeeds(const Arguments& args) {
-  std::vector<double> speeds = args.getPositiveList("--speed", "100");
-  for (double& v : speeds) {
-    if (v > kMaxSpeed_km_h)
-      throw UsageError("--speed expects km/h in (0, " + formatNumber(kMaxSpeed_km_h) + "], got " +
-                       formatNumber(v));
-    v /= 3.6;
-  }
+  std::vector<double> speeds = args.getPositiveList("--speed", "100", kMaxSpeed_km_h);
+  for (double& v : speeds) v /= 3.6;
   return speeds;
 }
 
 std::pair<double, double> getBand(const Arguments& args) {
-  const std::vector<double> band = args.getPositiveList("--band", "1,150");
+  const std::vector<double> band = args.getPositiveList("--band", "1,150", kMaxWavelength_m);
   if (band.size() != 2 || band[0] >= band[1])
     throw UsageError(
         "--band expects SHORTEST,LONGEST wavelengths in m with SHORTEST < LONGEST, "
@@ -30,16 +25,16 @@ std::pair<double, double> getBand(const Arguments& args) {
 TrackRequest getTrackRequest(const Arguments& args) {
   TrackRequest request;
   request.track = args.get("--track", "harmonic");
-  const auto optional = [&](const char* option) -> std::optional<double> {
+  const auto optional = [&](const char* option, double min, double max) -> std::optional<double> {
     if (!args.has(option)) return std::nullopt;
-    return args.getPositive(option, 1.0);
+    return min > 0.0 ? args.getNumber(option, 1.0, min, max) : args.getPositive(option, 1.0, max);
   };
-  request.wavelength_m = optional("--wavelength");
-  request.amplitude_m = optional("--amplitude");
-  request.height_m = optional("--height");
-  request.ramp_m = optional("--ramp");
-  request.lead_in_m = optional("--lead-in");
-  request.scale = args.getPositive("--track-scale", 1.0);
+  request.wavelength_m = optional("--wavelength", kMinWavelength_m, kMaxWavelength_m);
+  request.amplitude_m = optional("--amplitude", 0.0, kMaxTrackAmplitude_m);
+  request.height_m = optional("--height", 0.0, kMaxTrackAmplitude_m);
+  request.ramp_m = optional("--ramp", kMinRamp_m, kMaxRamp_m);
+  request.lead_in_m = optional("--lead-in", 0.0, kMaxLeadIn_m);
+  request.scale = args.getPositive("--track-scale", 1.0, 1e3);
   std::tie(request.shortest_wavelength_m, request.longest_wavelength_m) = getBand(args);
   request.seed = static_cast<unsigned>(args.getInt("--seed", 1, 0, 2147483647));
   return request;

@@ -30,8 +30,15 @@ std::pair<double, double> getBand(const Arguments& args);
 // The synthesis of a random profile from --band and --seed (an integer, default 1).
 ProfileSynthesis getProfileSynthesis(const Arguments& args);
 
-// --speed as a comma-separated list of km/h in (0, 1000] (default 100), returned in m/s.
+// The ranges of the options of tracks, runs and frequency sweeps.
 inline constexpr double kMaxSpeed_km_h = 1000.0;
+inline constexpr double kMinWavelength_m = 0.01, kMaxWavelength_m = 1e5;
+inline constexpr double kMaxTrackAmplitude_m = 1.0;  // --amplitude, --height
+inline constexpr double kMinRamp_m = 1e-3, kMaxRamp_m = 1e4;
+inline constexpr double kMaxLeadIn_m = 1e4;
+inline constexpr double kMaxFrequency_Hz = 1e4;  // --fmin, --fmax
+
+// --speed as a comma-separated list of km/h in (0, 1000] (default 100), returned in m/s.
 std::vector<double> getSpeeds(const Arguments& args);
 
 // The option names read above, for Arguments' list of known options: those of a named track

@@ -67,8 +67,18 @@ void checkOutputPath(const std::string& path) {
   const auto refuse = [&](const std::string& why) {
     throw OutputRefused(path + ": " + why + "; choose another file");
   };
+  if (path.empty()) refuse("an empty file name");
   struct stat link {};
-  if (::lstat(path.c_str(), &link) != 0) return;  // a new file
+  if (::lstat(path.c_str(), &link) != 0) {  // a new file, in a directory that must take it
+    const fs::path parent = fs::path(path).parent_path();
+    const std::string directory = parent.empty() ? "." : parent.string();
+    struct stat dir {};
+    if (::stat(directory.c_str(), &dir) != 0 || !S_ISDIR(dir.st_mode))
+      refuse("its directory " + directory + " does not exist");
+    if (::access(directory.c_str(), W_OK) != 0)
+      refuse("its directory " + directory + " is read-only");
+    return;
+  }
   if (S_ISLNK(link.st_mode)) refuse("is a symbolic link, which would be replaced by a file");
   if (S_ISDIR(link.st_mode)) refuse("is a directory");
   if (!S_ISREG(link.st_mode)) refuse("is not a regular file (a device, a pipe or a socket)");

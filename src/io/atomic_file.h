@@ -22,7 +22,8 @@ class OutputRefused : public std::runtime_error {
 // The files this process reads (the command line's inputs); no output may replace one of them.
 void protectInputs(const std::vector<std::string>& paths);
 
-// Throws OutputRefused ("<path>: <why>; choose another file") when `path` may not be written.
+// Throws OutputRefused ("<path>: <why>; choose another file") when `path` may not be written: an
+// empty name, a new file in a directory that does not exist or is read-only, or one of the above.
 void checkOutputPath(const std::string& path);
 
 // SIGINT and SIGTERM remove the temporaries of every AtomicFile still open, then end the process

@@ -18,6 +18,7 @@
 
 #include "io/atomic_file.h"
 #include "model/model_error.h"
+#include "model/number_text.h"
 #include "run/simulation_options.h"
 
 namespace railsim {
@@ -210,11 +211,11 @@ bool parseField(std::string_view field, double& value) {
   if (field.empty()) return false;
   const char* const last = field.data() + field.size();
   const auto [end, error] = std::from_chars(field.data(), last, value);
-  if (error == std::errc() && (end == last || *end == '\r')) return true;
+  if (error == std::errc() && (end == last || *end == '\r')) return std::isfinite(value);
   const std::string copy(field);
   char* copy_end = nullptr;
   value = std::strtod(copy.c_str(), &copy_end);
-  return *copy_end == '\0' || *copy_end == '\r';
+  return (*copy_end == '\0' || *copy_end == '\r') && std::isfinite(value);
 }
 
 class FileDescriptor {
@@ -260,6 +261,9 @@ TimeHistory readTimeHistoryCsv(const std::string& path) {
   const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
   if (fd.get() < 0)
     throw ModelError(path + ":0: cannot open the time history: " + std::strerror(errno));
+  struct stat info;
+  if (::fstat(fd.get(), &info) == 0 && S_ISDIR(info.st_mode))
+    throw ModelError(path + ":0: is a directory, expected a time-history CSV file");
   LineReader in(fd.get());
   TimeHistory history;
   std::string_view line;
@@ -273,6 +277,7 @@ TimeHistory readTimeHistoryCsv(const std::string& path) {
   if (history.names.empty() || history.names[0] != "time_s")
     throw ModelError(path + ":" + std::to_string(number) +
                      ": expected a header starting with time_s");
+  const int header_line = number;
   const size_t expected = history.names.size();
   std::vector<double> values(expected);
   history.columns.resize(expected);
@@ -281,7 +286,7 @@ TimeHistory readTimeHistoryCsv(const std::string& path) {
     splitFields(line, [&](std::string_view field) {
       if (count >= expected || !parseField(field, values[count]))
         throw ModelError(path + ":" + std::to_string(number) + ": expected " +
-                         std::to_string(expected) + " numbers, got \"" + std::string(line) + "\"");
+                         std::to_string(expected) + " finite numbers, got " + quoteInput(line));
       ++count;
     });
     if (count != expected)
@@ -290,6 +295,14 @@ TimeHistory readTimeHistoryCsv(const std::string& path) {
     for (size_t c = 0; c < expected; ++c) history.columns[c].push_back(values[c]);
   }
   if (history.getNumSamples() < 2) throw ModelError(path + ":0: fewer than two samples");
+  // Uniform sampling, which psd and compare rely on, to the 10 digits the writer prints.
+  const std::vector<double>& t = history.columns[0];
+  const double step = t[1] - t[0];
+  for (size_t k = 1; k < t.size(); ++k)
+    if (!(step > 0.0) || std::abs(t[k] - t[k - 1] - step) > 1e-3 * step + 2e-10 * std::abs(t[k]))
+      throw ModelError(path + ":" + std::to_string(header_line + 1 + static_cast<int>(k)) +
+                       ": time_s must increase at the uniform step of the first two samples (" +
+                       formatNumber(step) + " s)");
   return history;
 }
 

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace railsim {
 
@@ -13,5 +14,17 @@ class ModelError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// A piece of an input file for a message: quoted, on one line, at most 60 characters, anything
+// unprintable (a binary file's bytes) shown as '?'.
+inline std::string quoteInput(std::string_view text) {
+  constexpr size_t kMax = 60;
+  std::string quoted = "\"";
+  for (size_t i = 0; i < text.size() && i < kMax; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    quoted += c >= 0x20 && c < 0x7f ? static_cast<char>(c) : '?';
+  }
+  return quoted + (text.size() > kMax ? "...\"" : "\"");
+}
 
 }  // namespace railsim

@@ -4,14 +4,18 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "model/model_error.h"
+#include "model/number_text.h"
 
 namespace railsim {
 
 TabulatedProfile loadMeasuredProfile(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw ModelError(path + ":0: is a directory, expected a profile CSV file");
   std::ifstream in(path);
   if (!in) throw ModelError(path + ":0: cannot open the profile file: " + std::strerror(errno));
   std::vector<double> s, z;
@@ -30,8 +34,16 @@ TabulatedProfile loadMeasuredProfile(const std::string& path) {
     if (comma == std::string::npos || first.empty() || second.empty() || *end_s != '\0' ||
         (*end_z != '\0' && *end_z != '\r') || !std::isfinite(distance) || !std::isfinite(height))
       throw ModelError(path + ":" + std::to_string(number) +
-                       ": expected \"distance_m,z_m\" with two finite numbers, got \"" + line +
-                       "\"");
+                       ": expected \"distance_m,z_m\" with two finite numbers, got " +
+                       quoteInput(line));
+    if (std::abs(height) > kMaxProfileHeight_m || std::abs(distance) > kMaxProfileDistance_m)
+      throw ModelError(path + ":" + std::to_string(number) +
+                       ": expected |z_m| <= " + formatNumber(kMaxProfileHeight_m) +
+                       " and |distance_m| <= " + formatNumber(kMaxProfileDistance_m) + ", got " +
+                       quoteInput(line));
+    if (s.size() == 1 && !(distance - s[0] >= kMinProfileSpacing_m))
+      throw ModelError(path + ":" + std::to_string(number) + ": the spacing must be at least " +
+                       formatNumber(kMinProfileSpacing_m) + " m");
     if (s.size() >= 2) {
       const double spacing = s[1] - s[0];
       if (std::abs(distance - s.back() - spacing) > 1e-6 * spacing)

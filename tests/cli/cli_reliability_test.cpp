@@ -10,6 +10,8 @@
 #include <fstream>
 #include <regex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "support/cli_runner.h"
 #include "support/test_directory.h"
@@ -79,18 +81,21 @@ TEST_F(CliReliabilityTest, AnOutputNeverReplacesAnInputADeviceALinkOrAReadOnlyFi
 TEST_F(CliReliabilityTest, RunsThatWouldNotFitOrMakeNoSenseAreRefusedBeforeAllocating) {
   for (const char* engine : {"statespace", "simbody"}) {
     const std::string base = "simulate " + model_ + " --engine " + engine;
-    expectRefused(base + " --duration 1e300", 2, "GiB allowed");
+    // Past the options' ranges, then within them but past the budgets.
+    expectRefused(base + " --duration 1e300", 2, "--duration expects a positive number up to");
+    expectRefused(base + " --accuracy 1 --duration 0.1", 2, "--accuracy expects a positive");
     expectRefused(base + " --dt 1e-300", 2, "GiB allowed");
     expectRefused(base + " --duration 1e6", 2, "GiB allowed");
-    expectRefused(base + " --dt 2 --duration 1", 2, "longer than the duration");
-    expectRefused(base + " --accuracy 1 --duration 0.1", 2, "accuracy must be in");
+    expectRefused(base + " --dt 0.9 --duration 0.5", 2, "longer than the duration");
+    expectRefused(base + " --accuracy 1e-15 --duration 0.1", 2, "accuracy must be in");
   }
   expectRefused("simulate " + model_ + " --speed 1e300 --duration 0.1", 2, "--speed expects");
   expectRefused("simulate " + model_ + " --track ore-b176-low --band 0.001,150", 2,
                 "needs a profile of 200000000 points");
   expectRefused("profile --track ore-b176-low --band 0.001,150 --csv " + (dir_ / "p.csv").string(),
                 2, "needs a profile");
-  expectRefused("spectra --band 1e-300,1e300", 2, "needs a profile");
+  expectRefused("spectra --band 1e-300,1e300", 2, "--band expects positive numbers up to 100000");
+  expectRefused("spectra --band 1e-5,1e5", 2, "needs a profile");
   EXPECT_FALSE(fs::exists(dir_ / "p.csv"));
 }
 
@@ -150,4 +155,67 @@ TEST_F(CliReliabilityTest, ATooStiffModelStopsTheSimbodyRunWithItsStiffestElemen
 }
 
 }  // namespace
+// Every numeric option has a range; lists refuse empty items; an option is given once and a
+// value never starts with "--" (a forgotten value would take the next option as a file name).
+TEST_F(CliReliabilityTest, OptionsOutOfRangeOrMalformedAreRefused) {
+  const std::string m = model_;
+  const std::string a = test::sourcePath("models/config2.urdf");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"frf " + m + " --wavelength 1e-300", "--wavelength expects a number from 0.01 to 100000"},
+      {"frf " + m + " --speed 2000", "--speed expects a positive number up to 1000"},
+      {"frf " + m + " --speed 100 --fmax 1e300", "--fmax expects a positive number up to 10000"},
+      {"airspring " + a + " --damping-factors 1e300", "--damping-factors expects positive"},
+      {"simulate " + m + " --track harmonic --amplitude 1e300", "--amplitude expects a positive"},
+      {"simulate " + m + " --track step --ramp 1e-300", "--ramp expects a number from 0.001"},
+      {"simulate " + m + " --track-scale 1e300 --track fra-class-6", "--track-scale expects"},
+      {"simulate " + m + " --controller skyhook --param gain_z=1e300", "--param expects NAME="},
+      {"simulate " + m + " --speed 100,", "--speed expects positive numbers up to 1000"},
+      {"simulate " + m + " --speed 1,,2", "--speed expects positive numbers"},
+      {"simulate " + m + " --speed 0x64", "--speed expects positive numbers"},
+      {"simulate " + m + " --speed 100 --speed 120", "option --speed is given twice"},
+      {"simulate " + m + " --csv --duration", "option --csv needs a value"},
+      {"calibrate kpc " + test::sourcePath("studies/section_5_1.toml") +
+           " --run SkyHook --ratio 1e-300",
+       "--ratio expects a number from 0.01 to 100"},
+  };
+  for (const auto& [arguments, expected] : cases) expectRefused(arguments, 2, expected);
+  EXPECT_FALSE(fs::exists(dir_ / "--duration"));
+}
+
+// An output that cannot be written is refused before the run.
+TEST_F(CliReliabilityTest, AnUnwritableOutputIsRefusedBeforeTheRun) {
+  expectRefused("simulate " + model_ + " --csv ''", 2, "an empty file name");
+  expectRefused("simulate " + model_ + " --csv " + (dir_ / "missing" / "run.csv").string(), 2,
+                "missing does not exist");
+}
+
+// psd and compare read what simulate writes; anything else is refused with its file and line.
+TEST_F(CliReliabilityTest, BrokenTimeHistoriesAreRefused) {
+  const std::string history = (dir_ / "run.csv").string();
+  ASSERT_EQ(run("simulate " + model_ + " --duration 0.5 --csv " + history).status, 0);
+  expectRefused("psd " + history + " --channels '' --csv " + (dir_ / "psd.csv").string(), 2,
+                "--channels expects channel names");
+  expectRefused("psd " + history + " --channels carbody.z,,bogie_1.z", 2, "--channels expects");
+  const auto mutated = [&](const std::string& name, int line, const std::string& text) {
+    std::ifstream in(history);
+    std::string all, row;
+    for (int n = 1; std::getline(in, row); ++n) all += (n == line ? text : row) + "\n";
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << all;
+    return path;
+  };
+  std::ifstream in(history);
+  std::string header, first;
+  std::getline(in, header), std::getline(in, first);
+  const std::string rest = first.substr(first.find(','));
+  expectRefused("psd " + mutated("nan.csv", 3, "0.001" + rest.substr(0, rest.rfind(',')) + ",nan"),
+                2, "nan.csv:3: expected");
+  expectRefused("psd " + mutated("jump.csv", 4, "0.5" + rest), 2,
+                "jump.csv:4: time_s must increase at the uniform step");
+  expectRefused("psd " + dir_.string(), 2, "is a directory, expected a time-history CSV file");
+  const std::string shorter = (dir_ / "short.csv").string();
+  ASSERT_EQ(run("simulate " + model_ + " --duration 0.4 --csv " + shorter).status, 0);
+  expectRefused("compare " + history + " " + shorter, 2, "compare runs of the same duration");
+}
+
 }  // namespace railsim

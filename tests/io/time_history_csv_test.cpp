@@ -280,7 +280,8 @@ TEST_F(TimeHistoryCsvTest, FailsInAMissingDirectoryLeavingNothing) {
     writeTimeHistoryCsv(path, makeHistory(10, 2));
     FAIL() << "expected a runtime_error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot write: No such file or directory");
+    EXPECT_EQ(std::string(e.what()), path + ": its directory " + pathOf("missing") +
+                                         " does not exist; choose another file");
   }
   EXPECT_TRUE(listFiles().empty());
 }
@@ -331,17 +332,23 @@ TEST_F(TimeHistoryCsvTest, ReaderMessages) {
   EXPECT_EQ(readError("# a\n#b\n"), ":3: empty file");
   EXPECT_EQ(readError("t,x\n0,1\n1,2\n"), ":1: expected a header starting with time_s");
   EXPECT_EQ(readError("# a\n\ntime_s\n"), ":2: expected a header starting with time_s");
-  EXPECT_EQ(readError("time_s,x\n0,1\n1,2,3\n"), ":3: expected 2 numbers, got \"1,2,3\"");
+  EXPECT_EQ(readError("time_s,x\n0,1\n1,2,3\n"), ":3: expected 2 finite numbers, got \"1,2,3\"");
   EXPECT_EQ(readError("time_s,x\n0,1\n1\n"), ":3: expected 2 numbers, got 1");
   EXPECT_EQ(readError("time_s,x\n0,1\n1,\n"), ":3: expected 2 numbers, got 1");
-  EXPECT_EQ(readError("time_s,x\n0,1\n1,,\n"), ":3: expected 2 numbers, got \"1,,\"");
-  EXPECT_EQ(readError("time_s,x\n0,1\n,1\n"), ":3: expected 2 numbers, got \",1\"");
-  EXPECT_EQ(readError("# n\ntime_s,x\n0,1\n1,abc\n"), ":4: expected 2 numbers, got \"1,abc\"");
-  EXPECT_EQ(readError("time_s,x\n0,1\n1,2 \n"), ":3: expected 2 numbers, got \"1,2 \"");
-  EXPECT_EQ(readError("time_s,x\n0,1\n1,0x\n"), ":3: expected 2 numbers, got \"1,0x\"");
+  EXPECT_EQ(readError("time_s,x\n0,1\n1,,\n"), ":3: expected 2 finite numbers, got \"1,,\"");
+  EXPECT_EQ(readError("time_s,x\n0,1\n,1\n"), ":3: expected 2 finite numbers, got \",1\"");
+  EXPECT_EQ(readError("# n\ntime_s,x\n0,1\n1,abc\n"),
+            ":4: expected 2 finite numbers, got \"1,abc\"");
+  EXPECT_EQ(readError("time_s,x\n0,1\n1,2 \n"), ":3: expected 2 finite numbers, got \"1,2 \"");
+  EXPECT_EQ(readError("time_s,x\n0,1\n1,0x\n"), ":3: expected 2 finite numbers, got \"1,0x\"");
   EXPECT_EQ(readError("time_s,x\n0,1\n\n2,3\n"), ":3: expected 2 numbers, got 0");
   EXPECT_EQ(readError("time_s,x\n0,1\n1,2\n\n"), ":4: expected 2 numbers, got 0");
   EXPECT_EQ(readError("time_s,x\n0,1\n"), ":0: fewer than two samples");
+  EXPECT_EQ(readError("time_s,x\n0,1\n1,nan\n"), ":3: expected 2 finite numbers, got \"1,nan\"");
+  EXPECT_EQ(readError("time_s,x\n0,1\n1,2\n3,4\n"),
+            ":4: time_s must increase at the uniform step of the first two samples (1 s)");
+  EXPECT_EQ(readError("time_s,x\n0,1\n0,2\n"),
+            ":3: time_s must increase at the uniform step of the first two samples (0 s)");
   EXPECT_EQ(readError("time_s,x\n"), ":0: fewer than two samples");
 }
 
