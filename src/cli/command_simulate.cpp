@@ -1,4 +1,7 @@
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <memory>
 #include <ostream>
@@ -61,8 +64,8 @@ void printSummary(const TimeHistory& history, std::ostream& out) {
 }  // namespace
 
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out) {
-  std::set<std::string> known = {"--engine", "--duration", "--dt",      "--accuracy",
-                                 "--modes",  "--csv",      "--substeps"};
+  std::set<std::string> known = {"--engine", "--duration", "--dt",       "--accuracy",
+                                 "--modes",  "--csv",      "--substeps", "--max-wall"};
   known.insert(std::begin(kNamedTrackOptions), std::end(kNamedTrackOptions));
   known.insert(std::begin(kRunTrackOptions), std::end(kRunTrackOptions));
   known.insert(std::begin(kControlOptions), std::end(kControlOptions));
@@ -74,6 +77,7 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   options.output_interval_s = args.getPositive("--dt", 1e-3, 1.0);
   options.accuracy = args.getPositive("--accuracy", options.accuracy, 0.1);
   options.substeps = args.getInt("--substeps", options.substeps, 1, 1000);
+  options.wall_budget_s = args.getPositive("--max-wall", 0.0, 1e7);
   const std::vector<double> speeds = getSpeeds(args);
   const std::vector<std::string> csv_paths = planCsvFiles(args, speeds);
   LoadOptions load;
@@ -100,9 +104,18 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   // Run every speed before writing anything, so that a failure leaves no partial output.
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   std::vector<TimeHistory> histories;
+  // On a terminal, the simulated time reached, on one line of stderr.
+  const bool terminal = ::isatty(STDERR_FILENO);
   for (double speed : speeds) {
     const ProfileExcitation excitation(track.profile, speed, offsets, track.front_start_m);
+    if (terminal)
+      options.on_progress = [&](double t) {
+        std::fprintf(stderr, "\r  %s km/h: %.1f of %g s (%.0f %%)   ",
+                     formatNumber(speed * 3.6).c_str(), t, options.duration_s,
+                     100 * t / options.duration_s);
+      };
     histories.push_back(runner->simulate(excitation, options, control ? &*control : nullptr));
+    if (terminal) std::fprintf(stderr, "\r\033[K");  // the progress line cleared
     if (control) {
       histories.back().notes = {"railsim simulate " + path,
                                 std::string("engine=") + getEngineName(engine),

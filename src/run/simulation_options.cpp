@@ -51,4 +51,23 @@ void checkSimulationOptions(const SimulationOptions& options, size_t channels) {
   }
 }
 
+RunClock::RunClock(const SimulationOptions& options)
+    : options_(options), start_(std::chrono::steady_clock::now()), last_report_(start_) {}
+
+void RunClock::check(double time_s) {
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  if (options_.wall_budget_s > 0.0 && elapsed > options_.wall_budget_s) {
+    std::ostringstream message;
+    message << "the run exceeded its wall-time budget of " << options_.wall_budget_s
+            << " s at t = " << time_s << " s of " << options_.duration_s
+            << " s; shorten the duration or raise the budget (--max-wall)";
+    throw SimulationError(message.str());
+  }
+  if (options_.on_progress && now - last_report_ > std::chrono::milliseconds(250)) {
+    last_report_ = now;
+    options_.on_progress(time_s);
+  }
+}
+
 }  // namespace railsim

@@ -1,7 +1,9 @@
 // Settings shared by both engines' time-domain simulations, and the control of a semi-active run.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -34,6 +36,27 @@ struct SimulationOptions {
   // vehicles within 2.2e-4 of its peak of a run with 32; one step gave 2.4e-3
   // (docs/validation.md).
   int substeps = 2;
+  // Wall-clock budget of one run, s; 0: none. Past it the run stops with SimulationError.
+  double wall_budget_s = 0.0;
+  // When set, called now and then (about 4 times a second) with the simulated time reached.
+  std::function<void(double)> on_progress;
+};
+
+// A run's wall clock, for both engines: each calls reached(t) at every output sample. Throws
+// SimulationError, naming the time reached, once the run exceeds options.wall_budget_s.
+class RunClock {
+ public:
+  explicit RunClock(const SimulationOptions& options);
+  void reached(double time_s) {
+    if (++calls_ % 64 == 0) check(time_s);  // the clock costs more than a state-space step
+  }
+
+ private:
+  void check(double time_s);
+
+  const SimulationOptions& options_;
+  std::chrono::steady_clock::time_point start_, last_report_;
+  long calls_ = 0;
 };
 
 // The memory a run's history may take: half the machine's memory, at most 8 GiB.

@@ -186,9 +186,11 @@ TimeHistory simulatePassive(const SimbodyVehicle& vehicle, const SimulationOptio
   const double end_time = samples * options.output_interval_s;
   Resampler resampler(vehicle.getLayout().getChannels(), options.output_interval_s, samples);
   const StepBudget budget(vehicle, options.duration_s);
+  RunClock clock(options);
   const SimTK::State& now = integrator.getState();
   while (true) {
     budget.check(integrator);
+    clock.reached(now.getTime());
     system.realize(now, SimTK::Stage::Acceleration);  // usually already done by the integrator
     resampler.addStepEnd(recorder.sample(now));
     if (on_step) on_step(now);
@@ -233,8 +235,10 @@ TimeHistory simulateControlled(const SimbodyVehicle& vehicle, const SimulationOp
   const StepBudget budget(vehicle, options.duration_s);
   const SimTK::State& now = integrator.getState();
   std::vector<double> previous;
+  RunClock clock(options);
   for (long k = 0; k <= samples;) {
     budget.check(integrator);
+    clock.reached(now.getTime());
     if (k > 0 && now.getTime() >= end_time)  // guards the loop: every record must be reached
       throw SimulationError("the Simbody engine reached the end without the record at t = " +
                             std::to_string(k * dt) + " s");

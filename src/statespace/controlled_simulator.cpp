@@ -259,6 +259,7 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
   record(0);
   const long steps = records * substeps_;
   bool refresh_jacobian = true;
+  RunClock clock(options);
   for (long k = 1; k <= steps; ++k) {
     const double t = k * h;
     calcWheelsetInput(excitation, n_c_, t, h, p.segment(n + 2 * m, m), p.segment(n + 3 * m, m));
@@ -291,7 +292,7 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
     p.segment(n, 2 * m) = p.segment(n + 2 * m, 2 * m);
     p.segment(uf, 2 * d) = next;
     // A record at a sample time shows the u_R and I_R held up to it, as the Simbody engine's.
-    if (k % substeps_ == 0) record(k / substeps_);
+    if (k % substeps_ == 0) record(k / substeps_), clock.reached(t);
     if (k % steps_per_sample_ == 0) {
       runController(t);
       setForceAtStart();  // the new I_R changes I', hence u_F', from here on

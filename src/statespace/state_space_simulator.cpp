@@ -56,12 +56,14 @@ void StateSpaceSimulator::simulate(const WheelsetExcitation& excitation,
   };
   calcInput(excitation, 0.0, p.segment(n, m), p.segment(n + m, m));
   record(0);
+  RunClock clock(options);
   for (long k = 1; k <= steps; ++k) {
     calcInput(excitation, k * step_s_, p.segment(n + 2 * m, m), p.segment(n + 3 * m, m));
     v_next.noalias() = step_map_ * p;
     p.head(n) = v_next;
     p.segment(n, 2 * m) = p.tail(2 * m);
     record(k);
+    clock.reached(k * step_s_);
   }
 }
 

@@ -218,4 +218,16 @@ TEST_F(CliReliabilityTest, BrokenTimeHistoriesAreRefused) {
   expectRefused("compare " + history + " " + shorter, 2, "compare runs of the same duration");
 }
 
+// A run past its wall-time budget stops with the time it reached, exit status 3, no file.
+TEST_F(CliReliabilityTest, ARunPastItsWallBudgetStops) {
+  const std::string csv = (dir_ / "run.csv").string();
+  for (const char* engine : {"statespace", "simbody"})
+    expectRefused("simulate " + model_ + " --engine " + engine +
+                      " --duration 2000 --max-wall 0.3 --csv " + csv,
+                  3, "exceeded its wall-time budget of 0.3 s at t = ");
+  expectRefused("simulate " + model_ + " --controller skyhook --duration 2000 --max-wall 0.3", 3,
+                "exceeded its wall-time budget");
+  EXPECT_FALSE(fs::exists(csv));
+}
+
 }  // namespace railsim
