@@ -25,6 +25,7 @@ add_executable(railsim_tests
   run/sampled_control_test.cpp
   run/element_damper_force_test.cpp
   run/long_run_invariants_test.cpp
+  run/non_finite_run_test.cpp
   simbody/semi_active_damper_test.cpp
   io/time_history_csv_test.cpp
   study/study_file_test.cpp
@@ -85,4 +86,14 @@ foreach(study section_5_1 section_5_2 section_5_3 section_5_4 kpc_sweep_5_1)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(study_${study} PROPERTIES FAIL_REGULAR_EXPRESSION "[ (]-?(nan|inf)")
 endforeach()
+# A long study (config 2, both controllers, four speeds of 60 s) with one worker and with two:
+# every file the same, byte for byte (docs/reliability.md).
+set(jobs_dir ${CMAKE_CURRENT_BINARY_DIR}/study_jobs)
+add_test(NAME study_jobs_identical
+         COMMAND sh -c "rm -rf '${jobs_dir}' && mkdir -p '${jobs_dir}' && \
+$<TARGET_FILE:railsim> study studies/section_5_2.toml --jobs 1 --out '${jobs_dir}/one' >/dev/null && \
+$<TARGET_FILE:railsim> study studies/section_5_2.toml --jobs 2 --out '${jobs_dir}/two' >/dev/null && \
+diff -r '${jobs_dir}/one' '${jobs_dir}/two' && test $(ls '${jobs_dir}/one' | wc -l) -gt 10"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(fuzz)

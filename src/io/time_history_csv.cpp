@@ -70,18 +70,9 @@ std::vector<size_t> resolveColumns(const TimeHistory& history, const std::vector
 // Names the earliest non-finite value, so that nothing is created for a run that failed.
 void checkFinite(const std::string& path, const TimeHistory& history,
                  const std::vector<size_t>& order) {
-  const size_t samples = history.getNumSamples();
-  size_t first = samples, channel = 0;
-  for (size_t c : order) {
-    const double* const x = history.columns[c].data();
-    const double* const bad =
-        std::find_if(x, x + first, [](double v) { return !std::isfinite(v); });
-    if (bad != x + first) {
-      first = static_cast<size_t>(bad - x);
-      channel = c;
-    }
-  }
-  if (first == samples) return;
+  const std::optional<NonFiniteValue> bad = findFirstNonFinite(history, order);
+  if (!bad) return;
+  const size_t first = bad->sample, channel = bad->channel;
   const double time = history.columns[0][first];
   // A result with a non-finite value is a run that went wrong (exit status 3), not a file to keep.
   throw SimulationError(path + ": cannot write: channel " + history.names[channel] + " is " +

@@ -173,6 +173,29 @@ class Loader {
           xml_.fail(link, std::string("link \"") + link.Attribute("link") + "\" of joint \"" +
                               joint->Attribute("name") + "\" does not exist");
       }
+    checkJointTree();
+  }
+
+  // Each link has at most one parent and no link is its own ancestor. urdfdom would reject the
+  // first, but a cycle leaves links off its tree and leaks the model (a shared_ptr cycle).
+  void checkJointTree() const {
+    std::map<std::string, const XMLElement*> parent_joint;  // child link -> its joint
+    for (const XMLElement* joint : joint_elements_) {
+      const std::string child = joint->FirstChildElement("child")->Attribute("link");
+      if (!parent_joint.emplace(child, joint).second)
+        xml_.fail(*joint, "link \"" + child + "\" already has a parent (joint \"" +
+                              parent_joint[child]->Attribute("name") + "\")");
+    }
+    for (const auto& [start, first_joint] : parent_joint) {
+      std::string link = start;
+      for (size_t depth = 0; parent_joint.count(link); ++depth) {
+        const XMLElement* joint = parent_joint.at(link);
+        link = joint->FirstChildElement("parent")->Attribute("link");
+        if (link == start || depth > link_order_.size())
+          xml_.fail(*first_joint,
+                    "closes a cycle: link \"" + start + "\" would be its own ancestor");
+      }
+    }
   }
 
   // Bodies from urdfdom's model; positions compose the joint origins from the root link.

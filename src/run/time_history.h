@@ -1,6 +1,8 @@
 // Named channels sampled at common times: what both engines' simulations return.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,5 +20,17 @@ struct TimeHistory {
   size_t getNumSamples() const { return columns.empty() ? 0 : columns[0].size(); }
   void appendSample(const std::vector<double>& values);
 };
+
+// The earliest sample holding a non-finite value in one of `channels` (column indices), and the
+// first such channel there; nullopt when every value is finite.
+struct NonFiniteValue {
+  size_t sample, channel;
+};
+std::optional<NonFiniteValue> findFirstNonFinite(const TimeHistory& history,
+                                                 const std::vector<size_t>& channels);
+
+// Both engines' last step: a run whose state went non-finite throws SimulationError naming the
+// time and the channel where it first did, and what to check.
+void requireFiniteHistory(const TimeHistory& history);
 
 }  // namespace railsim

@@ -14,10 +14,16 @@ TimeHistory SimbodyEngine::simulate(const WheelsetExcitation& excitation,
                                     const SimulationOptions& options,
                                     const ControlOptions* control) const {
   checkSimulationOptions(options, layout_.getChannels().size());
-  if (!layout_.isSemiActive()) return simulateSimbody(SimbodyVehicle(layout_, excitation), options);
-  if (control == nullptr) throw std::invalid_argument("a semi-active run needs a controller");
-  SampledControl sampled(layout_, *control, options.output_interval_s);
-  return simulateSimbody(SimbodyVehicle(layout_, excitation, &sampled), options);
+  TimeHistory history;
+  if (!layout_.isSemiActive()) {
+    history = simulateSimbody(SimbodyVehicle(layout_, excitation), options);
+  } else {
+    if (control == nullptr) throw std::invalid_argument("a semi-active run needs a controller");
+    SampledControl sampled(layout_, *control, options.output_interval_s);
+    history = simulateSimbody(SimbodyVehicle(layout_, excitation, &sampled), options);
+  }
+  requireFiniteHistory(history);
+  return history;
 }
 
 Eigen::MatrixXd SimbodyEngine::calcStateMatrix() const {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "model/number_text.h"
+
 namespace railsim {
 namespace {
 
@@ -272,11 +274,21 @@ TimeHistory simulateSimbody(const SimbodyVehicle& vehicle, const SimulationOptio
   } catch (const ControllerRunError&) {
     throw;
   } catch (const std::exception& e) {
-    // Simbody's messages span several lines; the first says what failed.
+    // Simbody's messages span several lines: "SimTK Exception thrown at FILE:LINE:", then what
+    // failed. Keep what failed, on one line.
     std::string what = e.what();
-    what = what.substr(0, what.find('\n'));
-    throw SimulationError(
-        "the Simbody engine failed at t = " + std::to_string(integrator.getTime()) + " s: " + what);
+    if (what.rfind("SimTK Exception thrown at", 0) == 0 && what.find('\n') != std::string::npos)
+      what = what.substr(what.find('\n') + 1);
+    for (char& c : what)
+      if (c == '\n' || c == '\t') c = ' ';
+    what = what.substr(
+        what.find_first_not_of(' ') == std::string::npos ? 0 : what.find_first_not_of(' '));
+    while (!what.empty() && what.back() == ' ') what.pop_back();
+    while (what.find("  ") != std::string::npos) what.erase(what.find("  "), 1);
+    throw SimulationError("the Simbody integrator could not advance past t = " +
+                          formatNumber(integrator.getTime()) + " s (" + what +
+                          "): the state or its derivatives may have gone non-finite; check the "
+                          "track input and the model's parameters, or loosen --accuracy");
   }
 }
 

@@ -263,6 +263,12 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
   for (long k = 1; k <= steps; ++k) {
     const double t = k * h;
     calcWheelsetInput(excitation, n_c_, t, h, p.segment(n + 2 * m, m), p.segment(n + 3 * m, m));
+    if (!p.segment(n + 2 * m, 2 * m).allFinite()) {
+      std::ostringstream what;
+      what << "the run went non-finite at t = " << t
+           << " s: the track input to the wheelsets is not finite; check the track";
+      throw SimulationError(what.str());
+    }
     base.noalias() = step_map_ * p;
     kin0.noalias() = kin_state_ * base + kin_input_ * p.segment(n + 2 * m, 2 * m);
     const double* current = base.data() + n_v_;  // the forces do not move the currents

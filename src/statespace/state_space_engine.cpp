@@ -23,12 +23,14 @@ TimeHistory StateSpaceEngine::simulate(const WheelsetExcitation& excitation,
     SampledControl sampled(getLayout(), *control, options.output_interval_s);
     ControlledStateSpaceSimulator(model_, sampled, options.output_interval_s, options.substeps)
         .simulate(excitation, options, sampled, history);
+    requireFiniteHistory(history);
     return history;
   }
   if (!simulator_ || std::abs(simulator_->getStep() - options.output_interval_s) >
                          1e-12 * options.output_interval_s)
     simulator_ = std::make_unique<StateSpaceSimulator>(model_, options.output_interval_s);
   simulator_->simulate(excitation, options, history);
+  requireFiniteHistory(history);
   return history;
 }
 

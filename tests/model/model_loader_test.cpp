@@ -121,13 +121,22 @@ TEST_F(ModelLoaderTest, NumberOutOfTheModelRange) {
               {"primary_11", "'stiffness' must be 0 or of magnitude"});
 }
 
-// bogie_1 and wheelset_11 each other's parent: a cycle that the root does not reach.
-TEST_F(ModelLoaderTest, LinkNotJoinedToTheRoot) {
+// bogie_1 and wheelset_11 each other's parent: the cycle is named at its joint, before urdfdom
+// (which would leave both off its tree and leak them) sees it.
+TEST_F(ModelLoaderTest, JointCycle) {
   const std::string message =
       loadError(mutate("<parent link=\"carbody\"/><child link=\"bogie_1\"/>",
                        "<parent link=\"wheelset_11\"/><child link=\"bogie_1\"/>"));
-  EXPECT_THAT(message, ::testing::HasSubstr(": is not joined to the root link \"carbody\""));
-  EXPECT_THAT(message, ::testing::HasSubstr("(a joint cycle, or a second tree)"));
+  EXPECT_THAT(message, ::testing::HasSubstr("<joint name=\"carbody_to_bogie_1\">: closes a cycle"));
+}
+
+TEST_F(ModelLoaderTest, TwoParents) {
+  const std::string message =
+      loadError(mutate("<parent link=\"bogie_1\"/><child link=\"wheelset_11\"/>",
+                       "<parent link=\"bogie_1\"/><child link=\"bogie_2\"/>"));
+  EXPECT_THAT(message, ::testing::HasSubstr("<joint name=\"bogie_1_to_wheelset_11\">: link "
+                                            "\"bogie_2\" already has a parent (joint "
+                                            "\"carbody_to_bogie_2\")"));
 }
 
 TEST_F(ModelLoaderTest, NonPositiveMass) {
