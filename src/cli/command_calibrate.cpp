@@ -66,9 +66,10 @@ int calibrateKpc(const Arguments& args, std::ostream& out) {
   load.bending_modes = study.bending_modes;
   const VehicleDescription vehicle = loadVehicle(study.vehicle_path, load);
   const double target = args.getNumber("--ratio", 1.0, 0.01, 100.0);
+  const int jobs = getJobs(args);
   KpcFit fit;
   try {
-    fit = fitKpc(study, vehicle, args.get("--run"), target, getJobs(args));
+    fit = fitKpc(study, vehicle, args.get("--run"), target, jobs);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--run: ") + e.what());
   } catch (const SimulationError&) {
@@ -92,7 +93,13 @@ int calibrateKpc(const Arguments& args, std::ostream& out) {
 int runCalibrateCommand(const std::vector<std::string>& words, std::ostream& out) {
   const Arguments args(words, {"--jobs", "--run", "--ratio", "--engine"});
   const std::vector<std::string>& p = args.positional();
-  if (p.size() == 2 && p[0] == "track") return calibrateTrack(args, out);
+  if (p.size() == 2 && p[0] == "track") {
+    for (const char* option : {"--run", "--ratio", "--engine"})
+      if (args.has(option))
+        throw UsageError(std::string(option) +
+                         " is for calibrate kpc; calibrate track takes --jobs only");
+    return calibrateTrack(args, out);
+  }
   if (p.size() == 2 && p[0] == "kpc") return calibrateKpc(args, out);
   throw UsageError("calibrate expects track FIT.toml, or kpc STUDY.toml --run LABEL --ratio R");
 }

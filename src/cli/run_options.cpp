@@ -10,8 +10,6 @@
 namespace railsim {
 namespace {
 
-constexpr double kMaxParameter = 1e12;  // a controller's gain or threshold, SI units
-
 // NAME=VALUE pairs from every --param, each possibly a comma-separated list.
 std::map<std::string, double> getParameters(const Arguments& args) {
   std::map<std::string, double> given;
@@ -25,9 +23,9 @@ std::map<std::string, double> getParameters(const Arguments& args) {
       const bool printable =
           std::all_of(item.begin(), item.end(), [](unsigned char c) { return std::isprint(c); });
       if (equals == 0 || equals == std::string::npos || value.empty() || *end != '\0' ||
-          !std::isfinite(number) || std::abs(number) > kMaxParameter || !printable)
+          !std::isfinite(number) || std::abs(number) > kMaxControllerParameter || !printable)
         throw UsageError("--param expects NAME=VALUE with a number of magnitude up to " +
-                         formatNumber(kMaxParameter) + ", got \"" + item + "\"");
+                         formatNumber(kMaxControllerParameter) + ", got \"" + item + "\"");
       if (!given.emplace(item.substr(0, equals), number).second)
         throw UsageError("--param gives \"" + item.substr(0, equals) + "\" twice");
     }

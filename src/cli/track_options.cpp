@@ -1,5 +1,6 @@
 #include "cli/track_options.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "model/number_text.h"
@@ -44,7 +45,35 @@ ProfileSynthesis getProfileSynthesis(const Arguments& args) {
   return makeProfileSynthesis(getTrackRequest(args));
 }
 
+namespace {
+
+// An option the named track does not use is a mistake (a harmonic track has no seed), not
+// something to ignore.
+void checkTrackOptions(const Arguments& args, const std::string& track) {
+  std::vector<std::string> used = {"--lead-in"};
+  if (track == "harmonic")
+    used = {"--wavelength", "--amplitude", "--lead-in"};
+  else if (track == "step")
+    used = {"--height", "--ramp"};
+  else if (track == "sines")
+    used = {"--amplitude", "--lead-in"};
+  else if (isRandomTrack(track))
+    used = {"--seed", "--band", "--track-scale", "--lead-in"};
+  for (const char* option : kNamedTrackOptions) {
+    const std::string name = option;
+    if (name == "--track" || !args.has(name) ||
+        std::find(used.begin(), used.end(), name) != used.end())
+      continue;
+    std::string list;
+    for (const std::string& u : used) list += (list.empty() ? "" : ", ") + u;
+    throw UsageError(name + " is not used by the track \"" + track + "\" (it takes " + list + ")");
+  }
+}
+
+}  // namespace
+
 std::shared_ptr<const TrackProfile> makeNamedProfile(const Arguments& args) {
+  checkTrackOptions(args, args.get("--track", "harmonic"));
   try {
     return makeNamedProfile(getTrackRequest(args));
   } catch (const std::invalid_argument& e) {
@@ -53,6 +82,7 @@ std::shared_ptr<const TrackProfile> makeNamedProfile(const Arguments& args) {
 }
 
 TrackInput makeTrackInput(const Arguments& args, const VehicleDescription& vehicle) {
+  checkTrackOptions(args, args.get("--track", "harmonic"));
   try {
     return makeTrackInput(getTrackRequest(args), vehicle);
   } catch (const std::invalid_argument& e) {

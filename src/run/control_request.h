@@ -14,6 +14,10 @@
 
 namespace railsim {
 
+// The largest magnitude of a controller parameter (a gain or a threshold, SI units), from the
+// command line or a study file.
+inline constexpr double kMaxControllerParameter = 1e12;
+
 struct ControlRequest {
   std::string controller;                    // a plugin's name or a path to its .so
   std::map<std::string, double> parameters;  // overrides of the plugin's defaults

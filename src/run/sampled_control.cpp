@@ -43,8 +43,8 @@ SampledControl::SampledControl(const VehicleLayout& layout, const ControlOptions
                                describe(options.sample_time_s));
   const double ratio = options.sample_time_s / output_interval_s;
   if (!(std::lround(ratio) >= 1) || std::abs(ratio - std::lround(ratio)) > 1e-9 * ratio)
-    throw ControllerSetupError(who + "--sample-time " + describe(options.sample_time_s) +
-                               " s must be a whole multiple of the output interval --dt " +
+    throw ControllerSetupError(who + "the sample time " + describe(options.sample_time_s) +
+                               " s must be a whole multiple of the output interval, " +
                                describe(output_interval_s) + " s");
   options_.sample_time_s = std::lround(ratio) * output_interval_s;
   if (!(options.kpc > 0.0) || !(options.kpc <= kMaxKpc))

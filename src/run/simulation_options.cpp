@@ -34,6 +34,12 @@ void checkSimulationOptions(const SimulationOptions& options, size_t channels) {
     throw std::invalid_argument("the output interval (" + formatSeconds(dt) +
                                 ") is longer than the duration (" + formatSeconds(duration) +
                                 "): there would be one sample");
+  // The last sample falls on the duration (both engines record round(duration / interval) + 1).
+  const double intervals = duration / dt;
+  if (std::abs(intervals - std::round(intervals)) > 1e-6 * intervals)
+    throw std::invalid_argument("the duration (" + formatSeconds(duration) +
+                                ") is not a whole number of output intervals (" +
+                                formatSeconds(dt) + ")");
   if (!(options.accuracy >= 1e-12 && options.accuracy <= 0.1))
     throw std::invalid_argument("the accuracy must be in [1e-12, 0.1]");
   // What the history will hold, before anything is allocated.

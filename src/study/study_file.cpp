@@ -79,7 +79,11 @@ void readRun(const TableReader& reader, int entry, double output_interval_s,
   if (const toml::table* parameters = reader.getTable("parameters"))
     for (const auto& [key, node] : *parameters) {
       const TableReader p(reader.getPath(), *parameters, "run.parameters.");
-      request.parameters[std::string(key.str())] = p.toNumber(&node, std::string(key.str()));
+      const double value = p.toNumber(&node, std::string(key.str()));
+      if (std::abs(value) > kMaxControllerParameter)
+        p.fail(&node, std::string(key.str()),
+               "expected a magnitude up to " + formatNumber(kMaxControllerParameter));
+      request.parameters[std::string(key.str())] = value;
     }
   std::vector<double> kpcs = reader.getPositiveList("kpc", 1000.0, false);
   if (kpcs.empty()) kpcs.push_back(request.kpc);
@@ -120,10 +124,19 @@ StudyDescription loadStudy(const std::string& path) {
   SimulationOptions& sim = study.simulation;
   sim.duration_s = reader.getNumber("duration_s", 60.0, 0.0, 3600.0);
   sim.output_interval_s = reader.getNumber("output_interval_s", 1e-3, 0.0, 0.1);
+  // Faults of the two together are named at the interval when it is given, else at the duration.
+  const std::string sampling = reader.has("output_interval_s") ? "output_interval_s" : "duration_s";
   if (sim.output_interval_s * 16 > sim.duration_s)
-    reader.fail(reader.find("output_interval_s"), "output_interval_s",
-                "expected at least 16 samples over duration_s");
+    reader.fail(reader.find(sampling), sampling,
+                "expected at least 16 samples of output_interval_s (" +
+                    formatNumber(sim.output_interval_s) + " s) over duration_s (" +
+                    formatNumber(sim.duration_s) + " s)");
   sim.accuracy = reader.getNumber("accuracy", sim.accuracy, 0.0, 0.1);
+  try {
+    checkSimulationOptions(sim, 1);  // what the engines will ask, before any run
+  } catch (const std::invalid_argument& e) {
+    reader.fail(reader.find(sampling), sampling, e.what());
+  }
   sim.substeps = static_cast<int>(reader.getInteger("substeps", sim.substeps, 1, 1000));
   study.settle_s =
       reader.getNumber("settle_s", std::min(5.0, sim.duration_s / 2), 0.0, sim.duration_s, true);

@@ -196,10 +196,12 @@ TEST_F(CliControlTest, ControlOptionsNeedAController) {
 }
 
 TEST_F(CliControlTest, SampleTimeMustBeAWholeMultipleOfTheOutputInterval) {
-  expectFailure(simulate("--controller skyhook --sample-time 0.0015 --dt 0.001"), 2,
-                {"--sample-time", "must be a whole multiple of the output interval --dt"});
-  expectFailure(simulate("--controller skyhook --sample-time 0.0005 --dt 0.001"), 2,
-                {"--sample-time", "must be a whole multiple of the output interval --dt"});
+  expectFailure(
+      simulate("--controller skyhook --sample-time 0.0015 --dt 0.001"), 2,
+      {"the sample time 0.0015 s", "must be a whole multiple of the output interval, 0.001 s"});
+  expectFailure(
+      simulate("--controller skyhook --sample-time 0.0005 --dt 0.001"), 2,
+      {"the sample time 0.0005 s", "must be a whole multiple of the output interval, 0.001 s"});
   // 2 ms on a 1 ms record is fine.
   EXPECT_EQ(simulate("--controller skyhook --sample-time 0.002 --dt 0.001").status, 0);
 }
