@@ -144,11 +144,11 @@ int runCompareCommand(const std::vector<std::string>& words, std::ostream& out) 
                  q = calcRms(controlled.columns[controlled.findChannel(passive.names[c])], first_c);
     out << std::left << std::setw(30) << passive.names[c] << std::right << std::setprecision(6)
         << std::setw(16) << p << std::setw(16) << q << std::setw(14) << std::setprecision(4);
+    // No variation of a channel that is zero in the passive run.
     if (p > 0.0)
       out << calcVariationPercent(p, q) << "\n";
     else
-      out << "-"
-          << "\n";  // no variation of a channel that is zero in the passive run
+      out << "-\n";
   }
   return 0;
 }

@@ -114,7 +114,12 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
                      formatNumber(speed * 3.6).c_str(), t, options.duration_s,
                      100 * t / options.duration_s);
       };
-    histories.push_back(runner->simulate(excitation, options, control ? &*control : nullptr));
+    try {
+      histories.push_back(runner->simulate(excitation, options, control ? &*control : nullptr));
+    } catch (...) {
+      if (terminal) std::fprintf(stderr, "\r\033[K");  // the message starts its own line
+      throw;
+    }
     if (terminal) std::fprintf(stderr, "\r\033[K");  // the progress line cleared
     if (control) {
       histories.back().notes = {"railsim simulate " + path,

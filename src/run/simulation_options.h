@@ -63,8 +63,9 @@ class RunClock {
 double getMemoryBudgetBytes();
 
 // Throws std::invalid_argument for a duration or interval that is not a positive number, an
-// interval longer than the duration or that does not divide it, an accuracy outside [1e-12, 0.1], or a history (samples x
-// `channels` doubles) over getMemoryBudgetBytes(). Both engines call it before allocating.
+// interval longer than the duration or that does not divide it, an accuracy outside
+// [1e-12, 0.1], or a history (samples x `channels` doubles) over getMemoryBudgetBytes(). Both
+// engines call it before allocating.
 void checkSimulationOptions(const SimulationOptions& options, size_t channels);
 
 // A semi-active run: the controller and the sampling around it (thesis ch. 4). Every value here is

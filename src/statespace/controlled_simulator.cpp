@@ -287,7 +287,14 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
       converged = residual.lpNorm<Eigen::Infinity>() <= 1e-10 * scale;
       ++newton_iterations_;
     }
-    if (!converged || !next.allFinite()) {
+    if (!base.allFinite() || !next.allFinite()) {
+      std::ostringstream what;
+      what << "the run went non-finite at t = " << t
+           << " s: the state or the damper forces are not finite; check the model's parameters "
+              "and the controller's output, or try the other engine";
+      throw SimulationError(what.str());
+    }
+    if (!converged) {
       std::ostringstream what;
       what << "the state-space engine's damper forces did not converge at t = " << t
            << " s (the damper's slope K_PC dF/dv is too steep for the step: try more "

@@ -174,9 +174,11 @@ TEST_F(SemiActiveDamperLoaderTest, CurveUnknownAttribute) {
 
 TEST_F(SemiActiveDamperLoaderTest, CurveNonNumericAttribute) {
   expectCurveError("knee_force=\"5000\"", "knee_force=\"5 kN\"",
-                   {"attribute 'knee_force' must be a decimal number (no spaces, no hexadecimal), got \"5 kN\""});
+                   {"attribute 'knee_force' must be a decimal number (no spaces, no hexadecimal), "
+                    "got \"5 kN\""});
   expectCurveError("plateau_slope=\"10000\"", "plateau_slope=\"nan\"",
-                   {"attribute 'plateau_slope' must be a decimal number (no spaces, no hexadecimal), got \"nan\""});
+                   {"attribute 'plateau_slope' must be a decimal number (no spaces, no "
+                    "hexadecimal), got \"nan\""});
 }
 
 TEST_F(SemiActiveDamperLoaderTest, CurveNonPositiveKnee) {
