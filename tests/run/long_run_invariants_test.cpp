@@ -26,6 +26,7 @@
 #include "simbody/simbody_simulator.h"
 #include "simbody/simbody_vehicle.h"
 #include "support/controlled_run.h"
+#include "support/energy_balance.h"
 #include "track/track_input.h"
 
 namespace railsim {
@@ -74,20 +75,12 @@ TEST_P(LongRunInvariants, EnergyBalanceDissipationAndEngineAgreement) {
   std::optional<SampledControl> sampled;
   if (control) sampled.emplace(layout, *control, options.output_interval_s);
   const SimbodyVehicle simbody(layout, excitation, sampled ? &*sampled : nullptr);
-  SimTK::State start = simbody.getDefaultState();
-  simbody.getSystem().prescribe(start);
-  simbody.getSystem().realize(start, SimTK::Stage::Acceleration);
-  const double initial = simbody.calcStoredEnergy(start);
-  double worst_balance = 0.0, largest_work = 0.0, least_damper_power = 0.0;
+  test::EnergyBalanceWatch watch(simbody);
+  double least_damper_power = 0.0;
   int steps = 0;
   const auto begin = std::chrono::steady_clock::now();
   const TimeHistory other = simulateSimbody(simbody, options, [&](const SimTK::State& s) {
-    const EnergyMonitorImpl& monitor = simbody.getEnergyMonitor();
-    const double work = monitor.getInputWork(s);
-    const double balance =
-        work - (simbody.calcStoredEnergy(s) - initial) - monitor.getDissipatedEnergy(s);
-    largest_work = std::max(largest_work, std::abs(work));
-    worst_balance = std::max(worst_balance, std::abs(balance));
+    watch(s);
     for (int d = 0; d < simbody.getNumDampers(); ++d)
       least_damper_power =
           std::min(least_damper_power, simbody.getDamper(d).getOutput(s).dissipated_power_W);
@@ -138,13 +131,14 @@ TEST_P(LongRunInvariants, EnergyBalanceDissipationAndEngineAgreement) {
       "  Simbody %d step ends in %.1f s; |W - dE - D| <= %.3g J of W up to %.3g J; largest u_F "
       "rate %.3g W, least damper power %.3g W; engines: %s %.3g of peak, RMS %s %.3g; %zu held "
       "samples of %zu differ, the first at %.3f s\n",
-      steps, simbody_s, worst_balance, largest_work, worst_power, least_damper_power,
-      worst.channel.c_str(), worst.relative_difference, rms.channel.c_str(),
+      steps, simbody_s, watch.getWorstImbalance(), watch.getLargestWork(), worst_power,
+      least_damper_power, worst.channel.c_str(), worst.relative_difference, rms.channel.c_str(),
       rms.relative_difference, flips, reference.getNumSamples(),
       first_flip * options.output_interval_s);
 
-  EXPECT_GT(largest_work, 10.0);  // joules: the track really did work
-  EXPECT_LT(worst_balance, 1e-6 * largest_work);
+  EXPECT_GT(watch.getLargestWork(), 10.0);  // joules: the track really did work
+  EXPECT_LT(watch.getWorstImbalance(), 1e-6 * watch.getLargestWork());
+  EXPECT_TRUE(watch.isDissipationMonotonic());
   EXPECT_EQ(dampers, passive ? 0 : 2 * static_cast<int>(layout.getSemiActiveDampers().size()));
   EXPECT_LE(worst_power, 0.0);
   EXPECT_GE(least_damper_power, 0.0);

@@ -13,6 +13,7 @@
 #include "simbody/simbody_simulator.h"
 #include "simbody/simbody_vehicle.h"
 #include "support/controlled_run.h"
+#include "support/energy_balance.h"
 
 namespace railsim {
 namespace {
@@ -41,24 +42,12 @@ TEST_P(SemiActiveEnergyBalance, InputWorkIsStoredPlusDissipated) {
   SimulationOptions options;
   options.duration_s = 1.0;
   options.accuracy = 1e-8;
-  SimTK::State start = simbody.getDefaultState();
-  simbody.getSystem().prescribe(start);  // the track is not at zero at t = 0
-  simbody.getSystem().realize(start, SimTK::Stage::Acceleration);
-  const double initial = simbody.calcStoredEnergy(start);
-  double worst = 0.0, largest_work = 0.0, dissipated = 0.0, previous_dissipated = 0.0;
+  test::EnergyBalanceWatch watch(simbody);
   double largest_current = 0.0, semi_active = 0.0, previous_power = 0.0, previous_time = 0.0;
   int steps = 0;
-  bool monotonic = true;
   const auto begin = std::chrono::steady_clock::now();
   simulateSimbody(simbody, options, [&](const SimTK::State& s) {
-    const EnergyMonitorImpl& monitor = simbody.getEnergyMonitor();
-    const double work = monitor.getInputWork(s);
-    dissipated = monitor.getDissipatedEnergy(s);
-    const double balance = work - (simbody.calcStoredEnergy(s) - initial) - dissipated;
-    largest_work = std::max(largest_work, std::abs(work));
-    worst = std::max(worst, std::abs(balance));
-    monotonic = monotonic && dissipated >= previous_dissipated;
-    previous_dissipated = dissipated;
+    watch(s);
     double power = 0.0;
     for (int d = 0; d < simbody.getNumDampers(); ++d) {
       largest_current = std::max(largest_current, simbody.getDamper(d).getCurrent(s));
@@ -72,15 +61,15 @@ TEST_P(SemiActiveEnergyBalance, InputWorkIsStoredPlusDissipated) {
   std::printf(
       "  %d step ends in %.2f s; |W - dE - D| <= %.3g J of W up to %.3g J; D = %.3g J, %.3g J of "
       "it in the semi-active dampers\n",
-      steps, std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), worst,
-      largest_work, dissipated, semi_active);
+      steps, std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(),
+      watch.getWorstImbalance(), watch.getLargestWork(), watch.getDissipated(), semi_active);
   EXPECT_GT(steps, 1000);  // at least one per sample
-  EXPECT_GT(largest_work, 1.0);
-  EXPECT_GT(largest_current, 0.1);  // the controller did switch the dampers on
-  EXPECT_TRUE(monotonic);           // every damper dissipates
+  EXPECT_GT(watch.getLargestWork(), 1.0);
+  EXPECT_GT(largest_current, 0.1);              // the controller did switch the dampers on
+  EXPECT_TRUE(watch.isDissipationMonotonic());  // every damper dissipates
   // Their share is far above the tolerance, so a balance without them would fail.
-  EXPECT_GT(semi_active, 0.01 * dissipated);
-  EXPECT_LT(worst, 1e-6 * largest_work);
+  EXPECT_GT(semi_active, 0.01 * watch.getDissipated());
+  EXPECT_LT(watch.getWorstImbalance(), 1e-6 * watch.getLargestWork());
 }
 
 INSTANTIATE_TEST_SUITE_P(Controllers, SemiActiveEnergyBalance,

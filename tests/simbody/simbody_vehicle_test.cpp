@@ -10,6 +10,7 @@
 #include "simbody/simbody_linearization.h"
 #include "simbody/simbody_simulator.h"
 #include "statespace/state_space_model.h"
+#include "support/energy_balance.h"
 #include "support/test_paths.h"
 #include "track/track_profile.h"
 #include "track/wheelset_excitation.h"
@@ -130,24 +131,15 @@ void expectEnergyBalance(const std::string& file) {
   SimulationOptions options;
   options.duration_s = 2.0;
   options.accuracy = 1e-8;
-  SimTK::State start = simbody.getDefaultState();
-  simbody.getSystem().prescribe(start);  // the track is not at zero at t = 0
-  simbody.getSystem().realize(start, SimTK::Stage::Acceleration);
-  const double initial = simbody.calcStoredEnergy(start);
-  double worst = 0.0, largest_work = 0.0;
+  test::EnergyBalanceWatch watch(simbody);
   int steps = 0;
   simulateSimbody(simbody, options, [&](const SimTK::State& s) {
-    const EnergyMonitorImpl& monitor = simbody.getEnergyMonitor();
-    const double work = monitor.getInputWork(s);
-    const double balance =
-        work - (simbody.calcStoredEnergy(s) - initial) - monitor.getDissipatedEnergy(s);
-    largest_work = std::max(largest_work, std::abs(work));
-    worst = std::max(worst, std::abs(balance));
+    watch(s);
     ++steps;
   });
   EXPECT_GT(steps, 100);
-  EXPECT_GT(largest_work, 1.0);  // joules: the track really did work
-  EXPECT_LT(worst, 1e-6 * largest_work);
+  EXPECT_GT(watch.getLargestWork(), 1.0);  // joules: the track really did work
+  EXPECT_LT(watch.getWorstImbalance(), 1e-6 * watch.getLargestWork());
 }
 
 TEST(EnergyBalance, Config1) {

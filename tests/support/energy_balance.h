@@ -1,0 +1,46 @@
+// Simbody's power balance, watched at every step end: the work the wheelsets put in, W, equals
+// the change of stored energy plus what the dampers dissipated, D (EnergyMonitorImpl). Pass
+// watch(state) as simulateSimbody's on_step.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "simbody/simbody_vehicle.h"
+
+namespace railsim::test {
+
+class EnergyBalanceWatch {
+ public:
+  // The stored energy at the start, with the track's prescribed motion at t = 0 applied.
+  explicit EnergyBalanceWatch(const SimbodyVehicle& vehicle) : vehicle_(vehicle) {
+    SimTK::State start = vehicle.getDefaultState();
+    vehicle.getSystem().prescribe(start);  // the track is not at zero at t = 0
+    vehicle.getSystem().realize(start, SimTK::Stage::Acceleration);
+    initial_ = vehicle.calcStoredEnergy(start);
+  }
+
+  void operator()(const SimTK::State& state) {
+    const EnergyMonitorImpl& monitor = vehicle_.getEnergyMonitor();
+    const double work = monitor.getInputWork(state);
+    dissipated_ = monitor.getDissipatedEnergy(state);
+    const double balance = work - (vehicle_.calcStoredEnergy(state) - initial_) - dissipated_;
+    largest_work_ = std::max(largest_work_, std::abs(work));
+    worst_ = std::max(worst_, std::abs(balance));
+    monotonic_ = monotonic_ && dissipated_ >= previous_dissipated_;
+    previous_dissipated_ = dissipated_;
+  }
+
+  double getWorstImbalance() const { return worst_; }      // max |W - dE - D|, J
+  double getLargestWork() const { return largest_work_; }  // max |W|, J
+  double getDissipated() const { return dissipated_; }     // D at the last step end, J
+  bool isDissipationMonotonic() const { return monotonic_; }
+
+ private:
+  const SimbodyVehicle& vehicle_;
+  double initial_ = 0.0, worst_ = 0.0, largest_work_ = 0.0;
+  double dissipated_ = 0.0, previous_dissipated_ = 0.0;
+  bool monotonic_ = true;
+};
+
+}  // namespace railsim::test
