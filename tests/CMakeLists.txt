@@ -86,7 +86,7 @@ foreach(study section_5_1 section_5_2 section_5_3 section_5_4 kpc_sweep_5_1)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(study_${study} PROPERTIES FAIL_REGULAR_EXPRESSION "[ (]-?(nan|inf)")
 endforeach()
-# A long study (config 2, both controllers, four speeds of 60 s) with one worker and with two:
+# A long study (config 2, passive and SkyHook, four speeds of 60 s) with one worker and with two:
 # every file the same, byte for byte (docs/reliability.md).
 set(jobs_dir ${CMAKE_CURRENT_BINARY_DIR}/study_jobs)
 add_test(NAME study_jobs_identical
