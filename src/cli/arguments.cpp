@@ -49,12 +49,11 @@ int Arguments::getInt(const std::string& option, int fallback, int min, int max)
 
 namespace {
 
-// A decimal number: no leading spaces, no hexadecimal, no inf or nan.
+// A finite plain decimal number (isPlainDecimal: no spaces, no hexadecimal, no inf or nan).
 bool parseNumber(const std::string& text, double& value) {
-  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return *end == '\0' && std::isfinite(value);
+  if (!isPlainDecimal(text)) return false;
+  value = std::strtod(text.c_str(), nullptr);
+  return std::isfinite(value);
 }
 
 }  // namespace

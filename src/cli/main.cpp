@@ -38,18 +38,6 @@ constexpr const char* kUsage =
     "  railsim compare PASSIVE.csv CONTROLLED.csv [--channels a,b] [--settle S]\n"
     "  (see README.md for every option)\n";
 
-// A message on one line: a library's multi-line text (SimTK's exceptions) joined with spaces.
-std::string oneLine(const std::string& text) {
-  std::string line;
-  for (char c : text) {
-    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-    if (c == ' ' && (line.empty() || line.back() == ' ')) continue;
-    line += c;
-  }
-  while (!line.empty() && line.back() == ' ') line.pop_back();
-  return line;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,28 +81,28 @@ int main(int argc, char** argv) {
     std::cerr << "railsim: " << e.what() << "\n" << kUsage;
     return 2;
   } catch (const railsim::OutputRefused& e) {
-    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    std::cerr << "railsim: " << railsim::joinLines(e.what()) << "\n";
     return 2;
   } catch (const railsim::ModelError& e) {
-    std::cerr << oneLine(e.what()) << "\n";
+    std::cerr << railsim::joinLines(e.what()) << "\n";
     return 2;
   } catch (const railsim::ControllerSetupError& e) {
-    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    std::cerr << "railsim: " << railsim::joinLines(e.what()) << "\n";
     return 2;
   } catch (const railsim::ControllerRunError& e) {
-    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    std::cerr << "railsim: " << railsim::joinLines(e.what()) << "\n";
     return 3;
   } catch (const railsim::SimulationError& e) {
-    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    std::cerr << "railsim: " << railsim::joinLines(e.what()) << "\n";
     return 3;
   } catch (const std::invalid_argument& e) {  // bad input found past the option parsing
-    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    std::cerr << "railsim: " << railsim::joinLines(e.what()) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "railsim: out of memory\n";
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "railsim: " << oneLine(e.what()) << "\n";
+    std::cerr << "railsim: " << railsim::joinLines(e.what()) << "\n";
     return 1;
   } catch (...) {
     std::cerr << "railsim: an unknown error\n";

@@ -27,4 +27,17 @@ inline std::string quoteInput(std::string_view text) {
   return quoted + (text.size() > kMax ? "...\"" : "\"");
 }
 
+// A message on one line: a library's multi-line text (SimTK's exceptions) joined with single
+// spaces, without leading or trailing ones.
+inline std::string joinLines(std::string_view text) {
+  std::string line;
+  for (char c : text) {
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    if (c == ' ' && (line.empty() || line.back() == ' ')) continue;
+    line += c;
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
 }  // namespace railsim

@@ -1,7 +1,6 @@
 #include "model/xml_reader.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -49,30 +48,6 @@ std::string XmlReader::requireString(const tinyxml2::XMLElement& element,
   if (text == nullptr) fail(element, "missing attribute '" + std::string(attribute) + "'");
   if (*text == '\0') fail(element, "attribute '" + std::string(attribute) + "' is empty");
   return text;
-}
-
-// A plain decimal number, as urdfdom reads it too: [+-]digits[.digits][(e|E)[+-]digits]; no
-// hexadecimal, no inf or nan, no spaces (urdfdom reads " 3000 " and "0x10" as 0).
-bool isPlainDecimal(const char* text) {
-  const char* c = text;
-  if (*c == '+' || *c == '-') ++c;
-  const char* digits = c;
-  while (std::isdigit(static_cast<unsigned char>(*c))) ++c;
-  bool any = c > digits;
-  if (*c == '.') {
-    const char* fraction = ++c;
-    while (std::isdigit(static_cast<unsigned char>(*c))) ++c;
-    any = any || c > fraction;
-  }
-  if (!any) return false;
-  if (*c == 'e' || *c == 'E') {
-    ++c;
-    if (*c == '+' || *c == '-') ++c;
-    const char* exponent = c;
-    while (std::isdigit(static_cast<unsigned char>(*c))) ++c;
-    if (c == exponent) return false;
-  }
-  return *c == '\0';
 }
 
 double XmlReader::parseNumber(const tinyxml2::XMLElement& element, const char* attribute,
