@@ -135,7 +135,11 @@ void formatCsv(const TimeHistory& history, const std::vector<size_t>& order, Flu
 class LineReader {
  public:
   // A small file gets a buffer of its own size (the buffer grows for a line that does not fit).
-  explicit LineReader(int fd) : fd_(fd), buffer_(getBufferSize(fd)) {}
+  LineReader(int fd, const struct stat& info)
+      : fd_(fd),
+        buffer_(S_ISREG(info.st_mode)
+                    ? std::clamp(static_cast<size_t>(info.st_size) + 1, size_t{4096}, kBufferBytes)
+                    : kBufferBytes) {}
 
   bool next(std::string_view& line) {
     for (;;) {
@@ -157,12 +161,6 @@ class LineReader {
   }
 
  private:
-  static size_t getBufferSize(int fd) {
-    struct stat info;
-    if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) return kBufferBytes;
-    return std::clamp(static_cast<size_t>(info.st_size) + 1, size_t{4096}, kBufferBytes);
-  }
-
   void fill() {
     std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
     end_ -= begin_;
@@ -227,9 +225,10 @@ class FileDescriptor {
 
 void writeTimeHistoryCsv(const std::string& path, const TimeHistory& history,
                          const std::vector<size_t>& columns) {
-  checkFinite(path, history, resolveColumns(history, columns, path));  // before any file exists
+  const std::vector<size_t> order = resolveColumns(history, columns, path);
+  checkFinite(path, history, order);  // before any file exists
   AtomicFile file(path);
-  writeTimeHistoryCsv(file, history, columns);
+  formatCsv(history, order, [&](const char* data, size_t size) { file.write(data, size); });
   file.commit();
 }
 
@@ -252,10 +251,10 @@ TimeHistory readTimeHistoryCsv(const std::string& path) {
   const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
   if (fd.get() < 0)
     throw ModelError(path + ":0: cannot open the time history: " + std::strerror(errno));
-  struct stat info;
+  struct stat info {};
   if (::fstat(fd.get(), &info) == 0 && S_ISDIR(info.st_mode))
     throw ModelError(path + ":0: is a directory, expected a time-history CSV file");
-  LineReader in(fd.get());
+  LineReader in(fd.get(), info);
   TimeHistory history;
   std::string_view line;
   int number = 1;

@@ -263,12 +263,6 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
   for (long k = 1; k <= steps; ++k) {
     const double t = k * h;
     calcWheelsetInput(excitation, n_c_, t, h, p.segment(n + 2 * m, m), p.segment(n + 3 * m, m));
-    if (!p.segment(n + 2 * m, 2 * m).allFinite()) {
-      std::ostringstream what;
-      what << "the run went non-finite at t = " << t
-           << " s: the track input to the wheelsets is not finite; check the track";
-      throw SimulationError(what.str());
-    }
     base.noalias() = step_map_ * p;
     kin0.noalias() = kin_state_ * base + kin_input_ * p.segment(n + 2 * m, 2 * m);
     const double* current = base.data() + n_v_;  // the forces do not move the currents
@@ -287,11 +281,14 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
       converged = residual.lpNorm<Eigen::Infinity>() <= 1e-10 * scale;
       ++newton_iterations_;
     }
-    if (!base.allFinite() || !next.allFinite()) {
+    if (!base.allFinite() || !next.allFinite()) {  // what went non-finite, looked at only now
       std::ostringstream what;
-      what << "the run went non-finite at t = " << t
-           << " s: the state or the damper forces are not finite; check the model's parameters "
-              "and the controller's output, or try the other engine";
+      what << "the run went non-finite at t = " << t << " s: ";
+      if (!p.segment(n + 2 * m, 2 * m).allFinite())
+        what << "the track input to the wheelsets is not finite; check the track";
+      else
+        what << "the state or the damper forces are not finite; check the model's parameters "
+                "and the controller's output, or try the other engine";
       throw SimulationError(what.str());
     }
     if (!converged) {
