@@ -186,12 +186,13 @@ class Loader {
         xml_.fail(*joint, "link \"" + child + "\" already has a parent (joint \"" +
                               parent_joint[child]->Attribute("name") + "\")");
     }
+    // From each link up its parents: back at the start is a cycle through it. A walk longer
+    // than the links only leads into a cycle, which its own links report.
     for (const auto& [start, first_joint] : parent_joint) {
       std::string link = start;
-      for (size_t depth = 0; parent_joint.count(link); ++depth) {
-        const XMLElement* joint = parent_joint.at(link);
-        link = joint->FirstChildElement("parent")->Attribute("link");
-        if (link == start || depth > link_order_.size())
+      for (size_t depth = 0; parent_joint.count(link) && depth <= link_order_.size(); ++depth) {
+        link = parent_joint.at(link)->FirstChildElement("parent")->Attribute("link");
+        if (link == start)
           xml_.fail(*first_joint,
                     "closes a cycle: link \"" + start + "\" would be its own ancestor");
       }
@@ -215,7 +216,7 @@ class Loader {
       if (!link || frame_positions.count(name) == 0)
         xml_.fail(*link_elements_.at(name), "is not joined to the root link \"" +
                                                 model->getRoot()->name +
-                                                "\" (a joint cycle, or a second tree)");
+                                                "\" (a second tree of links)");
       Body body;
       body.name = name;
       body.source_line = link_lines_[name];

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "model/model_error.h"
 #include "model/number_text.h"
 
 namespace railsim {
@@ -273,18 +274,15 @@ TimeHistory simulateSimbody(const SimbodyVehicle& vehicle, const SimulationOptio
                : simulateControlled(vehicle, options, on_step, integrator);
   } catch (const ControllerRunError&) {
     throw;
+  } catch (const SimulationError&) {
+    throw;  // the step budget's and the recorder's own, which name the time and what to change
   } catch (const std::exception& e) {
     // Simbody's messages span several lines: "SimTK Exception thrown at FILE:LINE:", then what
     // failed. Keep what failed, on one line.
     std::string what = e.what();
     if (what.rfind("SimTK Exception thrown at", 0) == 0 && what.find('\n') != std::string::npos)
       what = what.substr(what.find('\n') + 1);
-    for (char& c : what)
-      if (c == '\n' || c == '\t') c = ' ';
-    what = what.substr(
-        what.find_first_not_of(' ') == std::string::npos ? 0 : what.find_first_not_of(' '));
-    while (!what.empty() && what.back() == ' ') what.pop_back();
-    while (what.find("  ") != std::string::npos) what.erase(what.find("  "), 1);
+    what = joinLines(what);
     throw SimulationError("the Simbody integrator could not advance past t = " +
                           formatNumber(integrator.getTime()) + " s (" + what +
                           "): the state or its derivatives may have gone non-finite; check the "
