@@ -16,7 +16,9 @@ foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
 endforeach()
 
-add_compile_options(-Wall -Wextra)
+# A switch on an enum that leaves a case out is an error: a new element kind, channel or plane
+# must be handled wherever one is dispatched on (issue 20), never fall into another's branch.
+add_compile_options(-Wall -Wextra -Werror=switch)
 
 # AddressSanitizer and UndefinedBehaviorSanitizer on all of our code (cmake -DRAILSIM_SANITIZE=ON);
 # .ci/run builds this into build-sanitize and runs the fast tests under it (docs/reliability.md).

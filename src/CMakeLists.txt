@@ -15,6 +15,8 @@ add_library(railsim_core STATIC
   track/track_input.cpp
   run/vehicle_layout.cpp
   run/lateral_layout.cpp
+  run/plane.cpp
+  run/element_components.cpp
   run/engine.cpp
   run/time_history.cpp
   run/simulation_options.cpp
@@ -28,6 +30,7 @@ add_library(railsim_core STATIC
   statespace/controlled_simulator.cpp
   statespace/state_space_engine.cpp
   statespace/lateral_model.cpp
+  statespace/linear_model.cpp
   statespace/lateral_simulator.cpp
   analysis/frequency_response.cpp
   analysis/engine_comparison.cpp

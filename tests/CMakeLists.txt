@@ -10,6 +10,7 @@ add_executable(railsim_tests
   model/comfort_point_loader_test.cpp
   statespace/state_space_model_test.cpp
   statespace/lateral_model_test.cpp
+  statespace/linear_model_test.cpp
   analysis/modal_analysis_test.cpp
   cli/cli_test.cpp
   cli/cli_control_test.cpp

@@ -1,7 +1,9 @@
-// railsim stability MODEL [--engine E] [--speeds V1:V2:N] [--csv FILE] [--mat FILE]: the lateral
-// plane's eigenvalues against speed and the linear critical speed (issue 13).
+// railsim stability MODEL [--plane lateral|3d] [--engine E] [--speeds V1:V2:N] [--csv FILE]
+// [--mat FILE]: the lateral plane's (or the coupled 3d vehicle's) eigenvalues against speed and
+// the linear critical speed (issues 13, 20).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -13,7 +15,7 @@
 #include "model/model_loader.h"
 #include "model/number_text.h"
 #include "run/lateral_engine.h"
-#include "statespace/lateral_model.h"
+#include "statespace/linear_model.h"
 
 namespace railsim {
 namespace {
@@ -68,8 +70,8 @@ std::string formatCsv(const std::vector<LocusPoint>& locus) {
   return csv.str();
 }
 
-void writeContacts(std::ostream& out, const LateralLayout& layout) {
-  const LateralStateSpaceModel model(layout);
+void writeContacts(std::ostream& out, const LinearModel& model) {
+  const VehicleLayout& layout = model.getLayout();
   out << "contact per wheel     load [kN]  a x b [mm]   f11 [MN]   f22 [MN] f23 [kN m]"
          " f33 [kN m^2]  k_grav [kN/m] (per wheelset)\n";
   for (size_t i = 0; i < layout.getWheelsets().size(); ++i) {
@@ -92,15 +94,29 @@ void writeContacts(std::ostream& out, const LateralLayout& layout) {
 }  // namespace
 
 int runStabilityCommand(const std::vector<std::string>& words, std::ostream& out) {
-  const Arguments args(words, {"--engine", "--speeds", "--csv", "--mat"});
+  const Arguments args(words, {"--engine", "--speeds", "--csv", "--mat", "--plane"});
   const TableOutput output(args);
   if (args.positional().size() != 1) throw UsageError("stability expects one MODEL file");
   const EngineKind kind = getEngine(args);
+  const std::string plane_name = args.get("--plane", "lateral");
+  if (plane_name != "lateral" && plane_name != "3d")
+    throw UsageError("--plane: expected lateral or 3d (stability is the lateral motion's), got \"" +
+                     plane_name + "\"");
+  const Plane plane = parsePlane(plane_name);
+  if (plane == Plane::k3d && kind == EngineKind::kSimbody)
+    throw UsageError("--plane 3d: the Simbody engine has no 3d vehicle yet (issue 20); use "
+                     "--engine statespace");
   const SpeedRange range = args.has("--speeds") ? parseSpeeds(args.get("--speeds")) : SpeedRange();
   const std::string& path = args.positional()[0];
-  const LateralLayout layout(loadVehicle(path));
-  const std::unique_ptr<LateralEngine> engine = makeLateralEngine(kind, layout);
-  const StateMatrixAtSpeed calc_a = [&](double v) { return engine->calcStateMatrix(v); };
+  const VehicleDescription vehicle = loadVehicle(path);
+  const LinearModel model{VehicleLayout(vehicle, false, plane)};
+  // The lateral plane on either engine; 3d on the linear model of both planes.
+  std::optional<LateralLayout> lateral;
+  std::unique_ptr<LateralEngine> engine;
+  if (plane == Plane::kLateral) engine = makeLateralEngine(kind, lateral.emplace(vehicle));
+  const StateMatrixAtSpeed calc_a = [&](double v) {
+    return engine ? engine->calcStateMatrix(v) : model.calcA(v);
+  };
 
   std::vector<LocusPoint> locus;
   for (int i = 0; i < range.count; ++i) {
@@ -109,11 +125,13 @@ int runStabilityCommand(const std::vector<std::string>& words, std::ostream& out
   }
   const CriticalSpeed critical = findCriticalSpeed(calc_a, locus, kTolerance_km_h / kKmh);
 
-  out << "railsim stability " << path << ": lateral plane, "
+  out << "railsim stability " << path << ": "
+      << (plane == Plane::k3d ? "3d (vertical and lateral planes coupled)" : "lateral plane")
+      << ", "
       << (kind == EngineKind::kSimbody ? "Simbody multibody model, linearized numerically"
                                        : "state-space model (hand-assembled)")
-      << ", " << layout.getNumCoordinates() << " coordinates\n\n";
-  writeContacts(out, layout);
+      << ", " << model.getNumFree() << " coordinates\n\n";
+  writeContacts(out, model);
   out << "\nleast stable oscillatory mode (largest real part) at each speed\n"
          "  speed [km/h]      f [Hz]   damping ratio   modes\n";
   for (const LocusPoint& point : locus) {

@@ -15,6 +15,9 @@ namespace railsim {
 
 using Vec3 = std::array<double, 3>;
 
+// Standard gravity, m/s^2.
+constexpr double kGravity_m_s2 = 9.80665;
+
 // What a body does in the vertical model.
 enum class BodyRole {
   kFree,      // bounce and pitch are degrees of freedom (carbody, bogie frames)
@@ -154,6 +157,9 @@ struct VehicleDescription {
   int findBody(const std::string& name) const;
   // The bogies: free bodies that a suspension element joins to a wheelset.
   std::set<int> findBogies() const;
+  // A wheel's static load of wheelset `wheelset`: its contact's given one, else the weight of
+  // every body that is not ground shared by all the wheels, N.
+  double calcStaticWheelLoad(int wheelset) const;
 };
 
 }  // namespace railsim

@@ -5,7 +5,7 @@
 
 #include "model/model_error.h"
 #include "model/number_text.h"
-#include "model/wheel_rail_contact.h"
+#include "run/vehicle_layout.h"
 
 namespace railsim {
 namespace {
@@ -99,45 +99,11 @@ void requireLateralSpeed(double speed_m_s) {
 }
 
 double LateralLayout::getWheelLoad(int wheelset) const {
-  const WheelRailContact& contact = vehicle_.bodies[wheelset].contact;
-  if (contact.wheel_load_N > 0.0) return contact.wheel_load_N;
-  double mass = 0.0;
-  for (const Body& body : vehicle_.bodies)
-    if (body.role != BodyRole::kGround) mass += body.mass_kg;
-  return mass * kGravity_m_s2 / (2.0 * static_cast<double>(wheelsets_.size()));
+  return vehicle_.calcStaticWheelLoad(wheelset);
 }
 
 void LateralLayout::check() const {
   const VehicleDescription& v = vehicle_;
-  if (coordinates_.empty()) fail(v, 1, "the lateral model has no coordinate (every link ground)");
-  if (wheelsets_.empty())
-    fail(v, 1, "the lateral model needs a wheelset on the rails (a <rail:wheelset> with contact)");
-  for (const Body& body : v.bodies)
-    if (body.role != BodyRole::kGround && body.com_position_m[1] != 0.0)
-      fail(v, body.source_line,
-           "<link name=\"" + body.name +
-               "\">: the lateral model takes the vehicle symmetric about its centre plane; this "
-               "centre of mass is at y = " +
-               formatNumber(body.com_position_m[1]) + " m, expected 0");
-  for (int w : wheelsets_) {
-    const Body& body = v.bodies[w];
-    const std::string link = "<link name=\"" + body.name + "\">: ";
-    if (!body.contact.present)
-      fail(v, body.source_line,
-           link +
-               "a wheelset of the lateral model needs its contact: rolling_radius, "
-               "contact_half_distance and conicity on its <rail:wheelset>");
-    if (body.welded_to < 0 && (!(body.mass_kg > 0.0) || !(body.yaw_inertia_kg_m2 > 0.0)))
-      fail(v, body.source_line,
-           link + "a wheelset of the lateral model needs <inertial> with its mass and izz");
-    // The contact's coefficients now, so that a Hertz ellipse off Kalker's table is a model error
-    // with its place.
-    try {
-      calcContactCoefficients(body.contact, getWheelLoad(w));
-    } catch (const std::invalid_argument& e) {
-      fail(v, body.source_line, link + "its contact: " + e.what());
-    }
-  }
   for (const SuspensionElement& e : v.elements)
     for (const ElementEnd* end : {&e.upper, &e.lower})
       if (end->offset_from_com_m[1] != 0.0)
@@ -146,6 +112,8 @@ void LateralLayout::check() const {
                  "\": the lateral model takes elements as symmetric pairs about the centre "
                  "plane (y = 0, the pair's spread in half_spacing); an end is at y = " +
                  formatNumber(end->offset_from_com_m[1]) + " m");
+  // The rest (contact, inertia, symmetry of the bodies) as the lateral plane of VehicleLayout.
+  VehicleLayout(vehicle_, false, Plane::kLateral);
 }
 
 }  // namespace railsim

@@ -73,7 +73,4 @@ class LateralLayout {
 // divide by it).
 void requireLateralSpeed(double speed_m_s);
 
-// Standard gravity, m/s^2.
-constexpr double kGravity_m_s2 = 9.80665;
-
 }  // namespace railsim

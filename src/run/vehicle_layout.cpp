@@ -1,13 +1,58 @@
 #include "run/vehicle_layout.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "model/free_free_beam.h"
 #include "model/model_error.h"
+#include "model/number_text.h"
+#include "model/wheel_rail_contact.h"
+#include "run/element_components.h"
 
 namespace railsim {
+namespace {
 
-VehicleLayout::VehicleLayout(VehicleDescription vehicle, bool semi_active)
-    : vehicle_(std::move(vehicle)), semi_active_(semi_active) {
+[[noreturn]] void fail(const VehicleDescription& v, int line, const std::string& what) {
+  throw ModelError(v.source_file + ":" + std::to_string(line) + ": " + what);
+}
+
+std::string linkTag(const Body& body) { return "<link name=\"" + body.name + "\">: "; }
+
+// Whether `b` is `a` mirrored about the centre plane: the same kind, bodies and values, ends at
+// -y.
+bool isMirrorImage(const SuspensionElement& a, const SuspensionElement& b) {
+  const auto mirrored = [](const ElementEnd& p, const ElementEnd& q) {
+    return p.body == q.body && p.offset_from_com_m[0] == q.offset_from_com_m[0] &&
+           p.offset_from_com_m[1] == -q.offset_from_com_m[1] &&
+           p.offset_from_com_m[2] == q.offset_from_com_m[2];
+  };
+  return a.kind == b.kind && mirrored(a.upper, b.upper) && mirrored(a.lower, b.lower) &&
+         a.stiffness_N_per_m == b.stiffness_N_per_m && a.damping_N_s_per_m == b.damping_N_s_per_m &&
+         a.upper_stiffness_N_per_m == b.upper_stiffness_N_per_m &&
+         a.lower_stiffness_N_per_m == b.lower_stiffness_N_per_m &&
+         a.lateral_stiffness_N_per_m == b.lateral_stiffness_N_per_m &&
+         a.lateral_damping_N_s_per_m == b.lateral_damping_N_s_per_m &&
+         a.longitudinal_stiffness_N_per_m == b.longitudinal_stiffness_N_per_m &&
+         a.longitudinal_damping_N_s_per_m == b.longitudinal_damping_N_s_per_m &&
+         a.half_spacing_m == b.half_spacing_m &&
+         a.roll_stiffness_N_m_per_rad == b.roll_stiffness_N_m_per_rad;
+}
+
+// row += scale * other
+void addScaled(std::vector<double>& row, const std::vector<double>& other, double scale) {
+  for (size_t k = 0; k < row.size(); ++k) row[k] += scale * other[k];
+}
+
+}  // namespace
+
+VehicleLayout::VehicleLayout(VehicleDescription vehicle, bool semi_active, Plane plane)
+    : vehicle_(std::move(vehicle)), semi_active_(semi_active), plane_(plane) {
+  for (size_t b = 0; b < vehicle_.bodies.size(); ++b)
+    if (vehicle_.bodies[b].role == BodyRole::kWheelset) wheelsets_.push_back(static_cast<int>(b));
+  if (hasVerticalMotion(plane_)) checkVertical();
   buildCoordinates();
+  if (hasLateralMotion(plane_)) checkLateral();
+  buildMotions();
   buildEnds();
   damper_of_element_.assign(vehicle_.elements.size(), -1);
   if (semi_active_)
@@ -15,44 +60,121 @@ VehicleLayout::VehicleLayout(VehicleDescription vehicle, bool semi_active)
       damper_of_element_[vehicle_.semi_active_dampers[d].element] = static_cast<int>(d);
       dampers_.push_back(static_cast<int>(d));
     }
+  buildComponents();
   buildChannels();
 }
 
-void VehicleLayout::buildCoordinates() {
-  // Ground links and welds are the lateral model's (a test rig, a rigid bogie) for now.
+void VehicleLayout::checkVertical() const {
+  // Ground links and welds are the lateral plane's (a test rig, a rigid bogie): a welded
+  // wheelset could not follow the track's vertical profile.
   for (const Body& body : vehicle_.bodies)
     if (body.role == BodyRole::kGround || body.welded_to >= 0)
-      throw ModelError(vehicle_.source_file + ":" + std::to_string(body.source_line) +
-                       ": <link name=\"" + body.name +
-                       "\">: the vertical model has no ground links or fixed joints (they are "
-                       "for the lateral model: railsim stability)");
+      fail(vehicle_, body.source_line,
+           linkTag(body) +
+               "the vertical model has no ground links or fixed joints (they are for the lateral "
+               "model: railsim stability)");
   int free_bodies = 0;
   for (const Body& body : vehicle_.bodies) free_bodies += body.role == BodyRole::kFree;
   if (free_bodies == 0)
-    throw ModelError(vehicle_.source_file +
-                     ":1: the vertical model needs a free body (every link is a wheelset)");
+    fail(vehicle_, 1, "the vertical model needs a free body (every link is a wheelset)");
+}
+
+void VehicleLayout::checkLateral() const {
+  const VehicleDescription& v = vehicle_;
+  if (free_.empty()) fail(v, 1, "the lateral model has no coordinate (every link ground)");
+  if (wheelsets_.empty())
+    fail(v, 1, "the lateral model needs a wheelset on the rails (a <rail:wheelset> with contact)");
+  // The lateral plane alone is exact only for a vehicle symmetric about its centre plane (then
+  // the planes decouple); `3d` takes any vehicle.
+  if (plane_ == Plane::kLateral)
+    for (const Body& body : v.bodies)
+      if (body.role != BodyRole::kGround && body.com_position_m[1] != 0.0)
+        fail(v, body.source_line,
+             linkTag(body) +
+                 "the lateral model takes the vehicle symmetric about its centre plane; this "
+                 "centre of mass is at y = " +
+                 formatNumber(body.com_position_m[1]) + " m, expected 0 (or --plane 3d)");
+  if (plane_ == Plane::kLateral)
+    for (const SuspensionElement& e : v.elements) {
+      if (e.upper.offset_from_com_m[1] == 0.0 && e.lower.offset_from_com_m[1] == 0.0) continue;
+      if (std::none_of(v.elements.begin(), v.elements.end(),
+                       [&](const SuspensionElement& f) { return isMirrorImage(e, f); }))
+        fail(v, e.source_line,
+             "element \"" + e.name +
+                 "\": the lateral model takes the vehicle symmetric about its centre plane, and "
+                 "this element off it (an end at y = " +
+                 formatNumber(e.upper.offset_from_com_m[1] != 0.0 ? e.upper.offset_from_com_m[1]
+                                                                  : e.lower.offset_from_com_m[1]) +
+                 " m) has no mirror image (the same element at -y; or --plane 3d)");
+    }
+  for (int w : wheelsets_) {
+    const Body& body = v.bodies[w];
+    if (!body.contact.present)
+      fail(v, body.source_line,
+           linkTag(body) +
+               "a wheelset of the lateral model needs its contact: rolling_radius, "
+               "contact_half_distance and conicity on its <rail:wheelset>");
+    if (body.welded_to < 0 && (!(body.mass_kg > 0.0) || !(body.yaw_inertia_kg_m2 > 0.0)))
+      fail(v, body.source_line,
+           linkTag(body) + "a wheelset of the lateral model needs <inertial> with its mass and izz");
+    // The contact's coefficients now, so that a Hertz ellipse off Kalker's table is a model error
+    // with its place.
+    try {
+      calcContactCoefficients(body.contact, getWheelLoad(w));
+    } catch (const std::invalid_argument& e) {
+      fail(v, body.source_line, linkTag(body) + "its contact: " + e.what());
+    }
+  }
+  for (const SemiActiveDamper& d : v.semi_active_dampers)
+    if (semi_active_ && v.elements[d.element].half_spacing_m > 0.0)
+      fail(v, d.source_line,
+           "<rail:semi_active_damper name=\"" + d.name + "\">: its element \"" +
+               v.elements[d.element].name +
+               "\" is a pair across the track (half_spacing), and a semi-active damper acts on "
+               "one side: place the element on one side (xyz with its y, no half_spacing)");
+}
+
+void VehicleLayout::buildCoordinates() {
   const int n_bodies = static_cast<int>(vehicle_.bodies.size());
-  bounce_index_.assign(n_bodies, -1);
-  pitch_index_.assign(n_bodies, -1);
-  for (int b = 0; b < n_bodies; ++b) {
-    const Body& body = vehicle_.bodies[b];
-    if (body.role == BodyRole::kWheelset)
-      constrained_.push_back({Coordinate::Kind::kWheelsetBounce, b, -1, body.name + ".z"});
+  const bool vertical = hasVerticalMotion(plane_), lateral = hasLateralMotion(plane_);
+  if (vertical)
+    for (int w : wheelsets_)
+      constrained_.push_back(
+          {Coordinate::Kind::kWheelsetBounce, w, -1, vehicle_.bodies[w].name + ".z"});
+  if (lateral)
+    for (int w : wheelsets_)
+      if (vehicle_.bodies[w].welded_to < 0)
+        constrained_.push_back(
+            {Coordinate::Kind::kWheelsetRoll, w, -1, vehicle_.bodies[w].name + ".cross_level"});
+  if (vertical) {
+    for (int b = 0; b < n_bodies; ++b) {
+      const Body& body = vehicle_.bodies[b];
+      if (body.role != BodyRole::kFree) continue;
+      free_.push_back({Coordinate::Kind::kBounce, b, -1, body.name + ".z"});
+      free_.push_back({Coordinate::Kind::kPitch, b, -1, body.name + ".pitch"});
+    }
+    for (const FlexibleBody& flexible : vehicle_.flexible_bodies)
+      for (size_t i = 0; i < flexible.modes.size(); ++i)
+        free_.push_back({Coordinate::Kind::kBending, flexible.body, static_cast<int>(i),
+                         vehicle_.bodies[flexible.body].name + ".G" + std::to_string(i + 1)});
   }
-  for (int b = 0; b < n_bodies; ++b) {
-    const Body& body = vehicle_.bodies[b];
-    if (body.role != BodyRole::kFree) continue;
-    free_.push_back({Coordinate::Kind::kBounce, b, -1, body.name + ".z"});
-    free_.push_back({Coordinate::Kind::kPitch, b, -1, body.name + ".pitch"});
-  }
-  for (const FlexibleBody& flexible : vehicle_.flexible_bodies)
-    for (size_t i = 0; i < flexible.modes.size(); ++i)
-      free_.push_back({Coordinate::Kind::kBending, flexible.body, static_cast<int>(i),
-                       vehicle_.bodies[flexible.body].name + ".G" + std::to_string(i + 1)});
+  if (lateral)
+    for (int b = 0; b < n_bodies; ++b) {
+      const Body& body = vehicle_.bodies[b];
+      if (body.role == BodyRole::kGround || body.welded_to >= 0) continue;
+      free_.push_back({Coordinate::Kind::kLateral, b, -1, body.name + ".y"});
+      if (body.role == BodyRole::kFree)
+        free_.push_back({Coordinate::Kind::kRoll, b, -1, body.name + ".roll"});
+      free_.push_back({Coordinate::Kind::kYaw, b, -1, body.name + ".yaw"});
+    }
 
   const int n_c = getNumConstrained();
-  for (int k = 0; k < n_c; ++k) bounce_index_[constrained_[k].body] = k;
+  bounce_index_.assign(n_bodies, -1);
+  pitch_index_.assign(n_bodies, -1);
   bending_index_.assign(vehicle_.flexible_bodies.size(), {});
+  for (int k = 0; k < n_c; ++k)
+    if (constrained_[k].kind == Coordinate::Kind::kWheelsetBounce)
+      bounce_index_[constrained_[k].body] = k;
   for (int k = 0; k < getNumFree(); ++k) {
     const Coordinate& c = free_[k];
     if (c.kind == Coordinate::Kind::kBounce) bounce_index_[c.body] = n_c + k;
@@ -65,25 +187,105 @@ void VehicleLayout::buildCoordinates() {
         bending_index_[f].push_back(n_c + k);
 }
 
-void VehicleLayout::buildEnds() {
-  std::vector<int> flexible_of_body(vehicle_.bodies.size(), -1);
+void VehicleLayout::buildMotions() {
+  const size_t n = static_cast<size_t>(getNumCoordinates());
+  const std::vector<double> zero(n, 0.0);
+  motions_.assign(vehicle_.bodies.size(), {zero, zero, zero, zero, zero});
+  const auto rowOf = [this](const Coordinate& c) -> std::vector<double>& {
+    BodyMotion& m = motions_[c.body];
+    switch (c.kind) {
+      case Coordinate::Kind::kWheelsetBounce:
+      case Coordinate::Kind::kBounce:
+        return m.z;
+      case Coordinate::Kind::kWheelsetRoll:
+      case Coordinate::Kind::kRoll:
+        return m.roll;
+      case Coordinate::Kind::kPitch:
+        return m.pitch;
+      case Coordinate::Kind::kLateral:
+        return m.y;
+      case Coordinate::Kind::kYaw:
+        return m.yaw;
+      case Coordinate::Kind::kBending:  // a point's, not the centre of mass's (makePoint)
+        break;
+    }
+    throw std::logic_error("no body row for coordinate " + c.name);
+  };
+  const int n_c = getNumConstrained();
+  for (int k = 0; k < getNumCoordinates(); ++k) {
+    const Coordinate& c = k < n_c ? constrained_[k] : free_[k - n_c];
+    if (c.kind != Coordinate::Kind::kBending) rowOf(c)[k] = 1.0;
+  }
+  // A welded body (the lateral plane only): its host's motion at the offset between the two
+  // centres of mass.
+  for (size_t b = 0; b < vehicle_.bodies.size(); ++b) {
+    const Body& body = vehicle_.bodies[b];
+    if (body.welded_to < 0) continue;
+    const Vec3& host = vehicle_.bodies[body.welded_to].com_position_m;
+    const Vec3 offset = {body.com_position_m[0] - host[0], body.com_position_m[1] - host[1],
+                         body.com_position_m[2] - host[2]};
+    const BodyPoint point = makePoint(body.welded_to, offset);
+    const BodyMotion& h = motions_[body.welded_to];
+    motions_[b] = {point.jacobian[1], point.jacobian[2], h.roll, h.pitch, h.yaw};
+  }
+}
+
+BodyPoint VehicleLayout::makePoint(int body, const Vec3& offset) const {
+  BodyPoint point{body, offset, -1, {}, {}};
   for (size_t f = 0; f < vehicle_.flexible_bodies.size(); ++f)
-    flexible_of_body[vehicle_.flexible_bodies[f].body] = static_cast<int>(f);
+    if (vehicle_.flexible_bodies[f].body == body) point.flexible = static_cast<int>(f);
+  if (point.flexible >= 0) {
+    const FlexibleBody& flexible = vehicle_.flexible_bodies[point.flexible];
+    // The beam runs from -L/2 to +L/2 about the centre of mass (Table 3.2: x_R = L/2 - a).
+    const double x_over_L = 0.5 + offset[0] / flexible.length_m;
+    for (const BendingMode& mode : flexible.modes)
+      point.mode_shapes.push_back(calcFreeFreeModeShape(mode.gamma_L, x_over_L));
+  }
+  const BodyMotion& m = motions_[body];
+  const double dx = offset[0], dy = offset[1], dz = offset[2];
+  point.jacobian = {std::vector<double>(m.yaw.size(), 0.0), m.y, m.z};
+  addScaled(point.jacobian[0], m.yaw, -dy);
+  addScaled(point.jacobian[1], m.yaw, dx);
+  addScaled(point.jacobian[1], m.roll, -dz);
+  addScaled(point.jacobian[2], m.pitch, dx);
+  addScaled(point.jacobian[2], m.roll, dy);
+  if (point.flexible >= 0 && hasVerticalMotion(plane_))
+    for (size_t i = 0; i < point.mode_shapes.size(); ++i)
+      point.jacobian[2][getBendingIndex(point.flexible, static_cast<int>(i))] +=
+          point.mode_shapes[i];
+  return point;
+}
+
+void VehicleLayout::buildEnds() {
   for (size_t e = 0; e < vehicle_.elements.size(); ++e) {
     const SuspensionElement& element = vehicle_.elements[e];
     for (const ElementEnd* end : {&element.upper, &element.lower}) {
-      BodyPoint point{end->body, end->offset_from_com_m, flexible_of_body[end->body], {}};
-      if (point.flexible >= 0) {
-        const FlexibleBody& flexible = vehicle_.flexible_bodies[point.flexible];
-        // The beam runs from -L/2 to +L/2 about the centre of mass (Table 3.2: x_R = L/2 - a).
-        const double x_over_L = 0.5 + end->offset_from_com_m[0] / flexible.length_m;
-        for (const BendingMode& mode : flexible.modes)
-          point.mode_shapes.push_back(calcFreeFreeModeShape(mode.gamma_L, x_over_L));
+      BodyPoint point = makePoint(end->body, end->offset_from_com_m);
+      if (point.flexible >= 0 && hasVerticalMotion(plane_))
         support_points_.push_back({static_cast<int>(e), end == &element.upper});
-      }
       ends_.push_back(std::move(point));
     }
   }
+}
+
+void VehicleLayout::buildComponents() {
+  for (size_t e = 0; e < vehicle_.elements.size(); ++e)
+    for (LinearComponent& c : calcLinearComponents(*this, static_cast<int>(e))) {
+      if (c.direction == LinearComponent::Direction::kVertical && damper_of_element_[e] >= 0) {
+        c.damper = damper_of_element_[e];
+        c.damping = 0.0;
+      }
+      const int index = static_cast<int>(components_.size());
+      if (c.internal_state >= 0) {
+        const SuspensionElement& element = vehicle_.elements[e];
+        c.internal_state = static_cast<int>(internal_states_.size());
+        internal_states_.push_back({static_cast<int>(e), index,
+                                    element.name + (c.antisymmetric ? ".roll.y" : ".y"),
+                                    element.upper_stiffness_N_per_m,
+                                    element.lower_stiffness_N_per_m, element.damping_N_s_per_m});
+      }
+      components_.push_back(std::move(c));
+    }
 }
 
 std::vector<int> VehicleLayout::getControlledElements() const {
@@ -92,38 +294,49 @@ std::vector<int> VehicleLayout::getControlledElements() const {
   return elements;
 }
 
+double VehicleLayout::getWheelLoad(int wheelset) const {
+  return vehicle_.calcStaticWheelLoad(wheelset);
+}
+
 void VehicleLayout::buildChannels() {
   const auto add = [this](std::string name, std::string unit, ChannelKind kind, int index) {
     channels_.push_back({std::move(name), std::move(unit), kind, index});
   };
   const auto unitOf = [](const Coordinate& c, bool acceleration) {
-    const std::string base = c.kind == Coordinate::Kind::kPitch ? "rad" : "m";
+    const bool angle = c.kind == Coordinate::Kind::kPitch || c.kind == Coordinate::Kind::kRoll ||
+                       c.kind == Coordinate::Kind::kYaw ||
+                       c.kind == Coordinate::Kind::kWheelsetRoll;
+    const std::string base = angle ? "rad" : "m";
     return acceleration ? base + "/s^2" : base;
   };
   add("time_s", "s", ChannelKind::kTime, -1);
   for (int k = 0; k < getNumConstrained(); ++k)
-    add(constrained_[k].name, "m", ChannelKind::kWheelsetInput, k);
+    add(constrained_[k].name, unitOf(constrained_[k], false), ChannelKind::kWheelsetInput, k);
   for (int k = 0; k < getNumFree(); ++k)
     add(free_[k].name, unitOf(free_[k], false), ChannelKind::kCoordinate, k);
   for (int k = 0; k < getNumFree(); ++k)
     add(free_[k].name + ".acc", unitOf(free_[k], true), ChannelKind::kCoordinateAcceleration, k);
-  for (size_t p = 0; p < support_points_.size(); ++p) {
-    const SupportPoint& s = support_points_[p];
-    const std::string base = vehicle_.elements[s.element].name + (s.upper ? ".upper" : ".lower");
-    add(base + ".z", "m", ChannelKind::kSupportPosition, static_cast<int>(p));
-    add(base + ".acc", "m/s^2", ChannelKind::kSupportAcceleration, static_cast<int>(p));
-  }
-  for (size_t e = 0; e < vehicle_.elements.size(); ++e)
-    add(vehicle_.elements[e].name + ".force", "N", ChannelKind::kElementForce, static_cast<int>(e));
-  // The passive damper's own force, to compare with a semi-active damper's u_F (thesis ch. 5).
-  // Not for a Nishimura air spring: its damper is in series with the upper spring k_U, so the
-  // element's force has no viscous part of its own.
-  for (size_t e = 0; e < vehicle_.elements.size(); ++e) {
-    const SuspensionElement& element = vehicle_.elements[e];
-    if (element.kind == ElementKind::kSpringDamper && element.damping_N_s_per_m > 0.0 &&
-        damper_of_element_[e] < 0)
-      add(element.name + ".damper_force", "N", ChannelKind::kElementDamperForce,
+  if (hasVerticalMotion(plane_)) {
+    for (size_t p = 0; p < support_points_.size(); ++p) {
+      const SupportPoint& s = support_points_[p];
+      const std::string base =
+          vehicle_.elements[s.element].name + (s.upper ? ".upper" : ".lower");
+      add(base + ".z", "m", ChannelKind::kSupportPosition, static_cast<int>(p));
+      add(base + ".acc", "m/s^2", ChannelKind::kSupportAcceleration, static_cast<int>(p));
+    }
+    for (size_t e = 0; e < vehicle_.elements.size(); ++e)
+      add(vehicle_.elements[e].name + ".force", "N", ChannelKind::kElementForce,
           static_cast<int>(e));
+    // The passive damper's own force, to compare with a semi-active damper's u_F (thesis ch.
+    // 5). Not for a Nishimura air spring: its damper is in series with the upper spring k_U, so
+    // the element's force has no viscous part of its own.
+    for (size_t e = 0; e < vehicle_.elements.size(); ++e) {
+      const SuspensionElement& element = vehicle_.elements[e];
+      if (hasPassiveViscousPart(element.kind) && element.damping_N_s_per_m > 0.0 &&
+          damper_of_element_[e] < 0)
+        add(element.name + ".damper_force", "N", ChannelKind::kElementDamperForce,
+            static_cast<int>(e));
+    }
   }
   for (size_t d = 0; d < dampers_.size(); ++d) {
     const std::string& name = vehicle_.semi_active_dampers[dampers_[d]].name;
@@ -134,6 +347,10 @@ void VehicleLayout::buildChannels() {
     add(name + ".u_F", "N", ChannelKind::kDamperForce, i);
     add(name + ".rate", "m/s", ChannelKind::kDamperElongationRate, i);
   }
+  if (hasLateralMotion(plane_))
+    for (size_t w = 0; w < wheelsets_.size(); ++w)
+      add(vehicle_.bodies[wheelsets_[w]].name + ".alignment", "m", ChannelKind::kWheelsetAlignment,
+          static_cast<int>(w));
 }
 
 std::vector<std::string> VehicleLayout::getChannelNames() const {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "model/model_error.h"
 #include "model/number_text.h"
@@ -71,6 +72,9 @@ class Recorder {
         case ChannelKind::kDamperElongationRate:
           value = vehicle_.getDamper(i).getOutput(state).elongation_rate_m_s;
           break;
+        case ChannelKind::kWheelsetAlignment:  // the lateral plane's (a vertical layout has none)
+          throw std::logic_error("the vertical Simbody vehicle has no channel " +
+                                 channels[c].name);
       }
     }
     return sample;

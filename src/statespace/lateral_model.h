@@ -20,6 +20,10 @@
 // its tangent, where y_a' cancels); the cross-level angle phi_c is the wheelset's imposed roll,
 // which the elements attached to it feel (their rows over phi_c, from the layout):
 //   v' = A(V) v + B u,  u = {phi_c'; phi_c; y_a}, one entry of each per wheelset.
+//
+// Since issue 20 this is the lateral plane of the one linear model (statespace/linear_model.h,
+// VehicleLayout with Plane::kLateral), kept behind LateralLayout's interface for the lateral
+// engines until they move to the one Engine interface.
 #pragma once
 
 #include <Eigen/Dense>
@@ -27,6 +31,7 @@
 
 #include "model/wheel_rail_contact.h"
 #include "run/lateral_layout.h"
+#include "statespace/linear_model.h"
 
 namespace railsim {
 
@@ -35,36 +40,22 @@ class LateralStateSpaceModel {
   explicit LateralStateSpaceModel(const LateralLayout& layout);
 
   const LateralLayout& getLayout() const { return layout_; }
+  const LinearModel& getLinearModel() const { return model_; }
   int getNumCoordinates() const { return layout_.getNumCoordinates(); }
-  int getNumAirSpringStates() const { return static_cast<int>(air_springs_.size()); }
+  int getNumAirSpringStates() const { return model_.getNumInternalStates(); }
   int getNumStates() const { return 2 * getNumCoordinates() + getNumAirSpringStates(); }
-
-  const Eigen::MatrixXd& getMassMatrix() const { return mass_; }
-  const Eigen::MatrixXd& getSuspensionDamping() const { return damping_; }
-  const Eigen::MatrixXd& getSuspensionStiffness() const { return stiffness_; }
-  // C_c: the contact's damping at V = 1 m/s (it scales with 1/V); K_c its stiffness.
-  const Eigen::MatrixXd& getContactDamping() const { return contact_damping_; }
-  const Eigen::MatrixXd& getContactStiffness() const { return contact_stiffness_; }
   // Per wheelset of the layout, the coefficients used.
-  const std::vector<ContactCoefficients>& getContacts() const { return contacts_; }
+  const std::vector<ContactCoefficients>& getContacts() const { return model_.getContacts(); }
 
   // A(V). Throws std::invalid_argument for a speed that is not positive and finite.
-  Eigen::MatrixXd calcA(double speed_m_s) const;
-  // B over u = {phi_c'; phi_c; y_a} (3 columns per wheelset, in that order of blocks); it does
-  // not depend on the speed.
+  Eigen::MatrixXd calcA(double speed_m_s) const { return model_.calcA(speed_m_s); }
+  // B over u = {phi_c'; phi_c; y_a} (3 columns per wheelset of the layout, in that order of
+  // blocks; a welded wheelset's cross-level columns are zero); it does not depend on the speed.
   Eigen::MatrixXd calcB() const;
 
  private:
-  void assembleSuspension();
-  void assembleContact();
-
   LateralLayout layout_;
-  std::vector<int> air_springs_;  // elements with a roll state
-  std::vector<ContactCoefficients> contacts_;
-  Eigen::MatrixXd mass_, damping_, stiffness_, contact_damping_, contact_stiffness_;
-  Eigen::MatrixXd q_y_, n1_, n2_, n3_;
-  // The generalised forces' parts per unit track roll (rate) and alignment, and the air springs'.
-  Eigen::MatrixXd track_roll_damping_, track_roll_stiffness_, alignment_force_, n2_track_;
+  LinearModel model_;
 };
 
 }  // namespace railsim

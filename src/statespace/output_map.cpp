@@ -1,6 +1,7 @@
 #include "statespace/output_map.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace railsim {
 
@@ -78,6 +79,8 @@ Eigen::MatrixXd calcOutputMap(const StateSpaceModel& model, double step_s) {
       case ChannelKind::kDamperRequiredCurrent:
       case ChannelKind::kDamperCurrent:
         break;  // filled by the controlled engine
+      case ChannelKind::kWheelsetAlignment:  // the lateral plane's (a vertical layout has none)
+        throw std::logic_error("the vertical model has no channel " + channels[c].name);
     }
   }
   return map;

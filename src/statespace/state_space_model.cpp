@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "statespace/modal_matrices.h"
 #include "statespace/second_order.h"
 
 namespace railsim {
@@ -71,17 +72,7 @@ void StateSpaceModel::assemble() {
     mass_(z, z) = vehicle.bodies[b].mass_kg;
     mass_(theta, theta) = vehicle.bodies[b].pitch_inertia_kg_m2;
   }
-  // Modal matrices M_m, K_m, R_m (3.1.6-3.1.9).
-  for (size_t f = 0; f < vehicle.flexible_bodies.size(); ++f) {
-    const std::vector<BendingMode>& modes = vehicle.flexible_bodies[f].modes;
-    for (size_t i = 0; i < modes.size(); ++i) {
-      const int k = layout_.getBendingIndex(static_cast<int>(f), static_cast<int>(i));
-      const double m = modes[i].modal_mass_kg, w = modes[i].angular_frequency_rad_s;
-      mass_(k, k) += m;
-      stiffness_(k, k) += m * w * w;
-      damping_(k, k) += 2.0 * modes[i].damping_ratio * m * w;
-    }
-  }
+  addModalMatrices(layout_, mass_, damping_, stiffness_);  // M_m, K_m, R_m (3.1.6-3.1.9)
 
   // Elements: ends' virtual displacements Lambda_ds = [J_upper; J_lower], elongation
   // Lambda = J_upper - J_lower, and the split of an element force onto its two ends

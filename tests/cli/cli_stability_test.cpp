@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "io/mat_file.h"
@@ -57,6 +58,37 @@ TEST_F(CliStabilityTest, BothEnginesGiveTheSameCriticalSpeed) {
   EXPECT_EQ(table.columns[0].values.front(), 10.0);
   EXPECT_EQ(table.columns[0].values.back(), 400.0);
   EXPECT_EQ(a.out.find("nan"), std::string::npos);
+}
+
+// --plane 3d: the coupled vehicle. The Manchester vehicle is symmetric about its centre plane,
+// so its critical speed is the lateral plane's, with the vertical plane's coordinates beside it;
+// with its carbody's centre of mass off the centre plane the lateral plane alone refuses it.
+TEST_F(CliStabilityTest, ThreeDimensionalVehicleHasTheLateralPlanesCriticalSpeedWhenSymmetric) {
+  const test::RunResult lateral = run("stability " + model_ + " --speeds 200:320:13");
+  const test::RunResult both = run("stability " + model_ + " --plane 3d --speeds 200:320:13");
+  ASSERT_EQ(lateral.status, 0) << lateral.err;
+  ASSERT_EQ(both.status, 0) << both.err;
+  EXPECT_EQ(findNumber(both.out, "critical speed: "), findNumber(lateral.out, "critical speed: "));
+  EXPECT_NE(both.out.find("3d (vertical and lateral planes coupled), state-space model "
+                          "(hand-assembled), 23 coordinates"),
+            std::string::npos)
+      << both.out;
+
+  std::string text = test::readText(model_);
+  const std::string com = "<origin xyz=\"0 0 2.0\"/><mass value=\"32000\"/>";
+  const size_t at = text.find(com);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, com.size(), "<origin xyz=\"0 0.1 2.0\"/><mass value=\"32000\"/>");
+  const fs::path off = dir_ / "off_centre.urdf";
+  std::ofstream(off) << text;
+  const test::RunResult refused = run("stability " + off.string());
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("centre of mass is at y = 0.1 m, expected 0 (or --plane 3d)"),
+            std::string::npos)
+      << refused.err;
+  const test::RunResult coupled = run("stability " + off.string() + " --plane 3d");
+  EXPECT_EQ(coupled.status, 0) << coupled.err;
+  EXPECT_EQ(coupled.out.find("nan"), std::string::npos);
 }
 
 // ERRI B176's lateral spectra, both levels, closed form beside the synthesized track.
@@ -129,6 +161,13 @@ TEST_F(CliStabilityTest, BadInputIsOneLineAndWritesNothing) {
       {"stability " + model_ + " --engine matlab", "matlab"},
       {"stability " + model_ + " --speeds 1e-9:1e-8:2", "--speeds: expected V1:V2:N"},
       {"stability " + model_ + " --speeds 1:1.05:3", "--speeds: expected V1:V2:N"},
+      {"stability " + model_ + " --plane vertical", "--plane: expected lateral or 3d"},
+      {"stability " + model_ + " --plane 3D", "--plane: expected lateral or 3d"},
+      {"stability " + model_ + " --plane 3d --engine simbody",
+       "--plane 3d: the Simbody engine has no 3d vehicle yet"},
+      {"stability " + test::sourcePath("models/config1.urdf") + " --plane 3d",
+       "config1.urdf:8: <link name=\"wheelset_11\">: a wheelset of the lateral model needs its "
+       "contact"},
   };
   for (const auto& c : cases) {
     const test::RunResult r = run(c.arguments + " --csv " + csv.string());

@@ -59,19 +59,8 @@ TEST(LateralSimbodyTest, ManchesterVehicleAgreesOnBothEngines) {
 // The Manchester vehicle on Nishimura air springs (configuration 2's, spread 1 m across the
 // track): the air springs' roll states on both engines.
 TEST(LateralSimbodyTest, AirSpringRollStatesAgreeOnBothEngines) {
-  std::string text = test::readText(test::sourcePath("models/manchester_benchmark_1.urdf"));
-  for (const char* name : {"secondary_1", "secondary_2"}) {
-    const std::string from = std::string("<rail:spring_damper name=\"") + name +
-                             "\" stiffness=\"860000\" damping=\"40000\"";
-    const size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos);
-    text.replace(at, from.size(),
-                 std::string("<rail:nishimura_air_spring name=\"") + name +
-                     "\" stiffness=\"67400\" upper_stiffness=\"2740000\" "
-                     "lower_stiffness=\"1150800\" damping=\"58800\"");
-    const size_t close = text.find("</rail:spring_damper>", at);
-    text.replace(close, 21, "</rail:nishimura_air_spring>");
-  }
+  const std::string text = test::makeManchesterOnAirSpringsText();
+  ASSERT_FALSE(text.empty());
   const LateralLayout layout(loadVehicleFromString(text, "air.urdf"));
   EXPECT_EQ(LateralStateSpaceModel(layout).getNumAirSpringStates(), 2);
   for (double v : {20.0, 80.0}) expectSameEigenvalues(layout, v);

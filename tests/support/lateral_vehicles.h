@@ -8,6 +8,7 @@
 
 #include "model/model_loader.h"
 #include "model/number_text.h"
+#include "support/test_paths.h"
 
 namespace railsim::test {
 
@@ -69,6 +70,30 @@ inline VehicleDescription makeSprungWheelset(const WheelsetData& w, double k_y, 
           "\" half_spacing=\"1\"><rail:upper link=\"frame\"/><rail:lower "
           "link=\"wheelset\"/></rail:spring_damper>\n</robot>\n",
       "sprung_wheelset.urdf");
+}
+
+// The Manchester benchmark vehicle's model file text.
+inline std::string readManchesterText() {
+  return readText(sourcePath("models/manchester_benchmark_1.urdf"));
+}
+
+// The Manchester vehicle on Nishimura air springs (configuration 2's, spread 1 m across the
+// track) instead of its secondary spring-dampers; "" if the file no longer has them.
+inline std::string makeManchesterOnAirSpringsText() {
+  std::string text = readManchesterText();
+  for (const char* name : {"secondary_1", "secondary_2"}) {
+    const std::string from = std::string("<rail:spring_damper name=\"") + name +
+                             "\" stiffness=\"860000\" damping=\"40000\"";
+    const size_t at = text.find(from);
+    if (at == std::string::npos) return "";
+    text.replace(at, from.size(),
+                 std::string("<rail:nishimura_air_spring name=\"") + name +
+                     "\" stiffness=\"67400\" upper_stiffness=\"2740000\" "
+                     "lower_stiffness=\"1150800\" damping=\"58800\"");
+    const size_t close = text.find("</rail:spring_damper>", at);
+    text.replace(close, 21, "</rail:nishimura_air_spring>");
+  }
+  return text;
 }
 
 }  // namespace railsim::test

@@ -1,0 +1,191 @@
+// The linear model of any plane (issue 20): in the vertical plane it is the thesis's model
+// (StateSpaceModel, assembled separately), and in 3d the union of the vertical and the lateral
+// plane for a vehicle symmetric about its centre plane; an asymmetric vehicle couples bounce and
+// roll as the closed form of a body on two unequal springs says. (Its lateral plane is
+// LateralStateSpaceModel since issue 20, which the closed forms of lateral_model_test.cpp and
+// Simbody's lateral engine check; before the hand-assembled lateral model was replaced by it,
+// the two agreed to 1e-14 in A on five vehicles.)
+#include "statespace/linear_model.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <complex>
+#include <vector>
+
+#include "model/model_error.h"
+#include "model/model_loader.h"
+#include "statespace/state_space_model.h"
+#include "support/lateral_vehicles.h"
+#include "support/test_paths.h"
+
+namespace railsim {
+namespace {
+
+double calcRelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  EXPECT_EQ(a.rows(), b.rows());
+  EXPECT_EQ(a.cols(), b.cols());
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return INFINITY;
+  if (a.size() == 0) return 0.0;
+  return (a - b).cwiseAbs().maxCoeff() / std::max(a.cwiseAbs().maxCoeff(), 1e-300);
+}
+
+std::vector<std::complex<double>> calcEigenvalues(const Eigen::MatrixXd& a) {
+  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+  return {e.data(), e.data() + e.size()};
+}
+
+// The largest distance from an eigenvalue of `a` to its match in `b` (each of `b` used once),
+// relative to the eigenvalue's modulus (or 1 for the near-zero ones).
+double calcEigenvalueMismatch(std::vector<std::complex<double>> a,
+                              std::vector<std::complex<double>> b) {
+  EXPECT_EQ(a.size(), b.size());
+  if (a.size() != b.size()) return INFINITY;
+  double worst = 0.0;
+  for (const std::complex<double>& x : a) {
+    const auto nearest = std::min_element(b.begin(), b.end(), [&](auto p, auto q) {
+      return std::abs(p - x) < std::abs(q - x);
+    });
+    worst = std::max(worst, std::abs(*nearest - x) / std::max(std::abs(x), 1.0));
+    b.erase(nearest);
+  }
+  return worst;
+}
+
+VehicleDescription loadModel(const std::string& name) {
+  return loadVehicle(test::sourcePath("models/" + name));
+}
+
+TEST(LinearModelTest, VerticalPlaneIsTheThesisModel) {
+  for (const char* file : {"config1.urdf", "config2.urdf"})
+    for (bool semi_active : {false, true}) {
+      const VehicleLayout layout(loadModel(file), semi_active);
+      const StateSpaceModel thesis(layout);
+      const LinearModel model(layout);
+      const std::string what = std::string(file) + (semi_active ? " semi-active" : " passive");
+      EXPECT_LT(calcRelativeDifference(model.calcA(0.0), thesis.getA()), 1e-14) << what;
+      EXPECT_LT(calcRelativeDifference(model.calcB(0.0), thesis.getBC()), 1e-14) << what;
+      EXPECT_LT(calcRelativeDifference(model.calcBF(), thesis.getBF()), 1e-14) << what;
+      EXPECT_EQ(model.getNumInternalStates(), thesis.getNumAirSpringStates()) << what;
+      EXPECT_EQ(model.calcBF().cols(), semi_active ? 4 : 0) << what;
+    }
+}
+
+// A vehicle symmetric about its centre plane: the 3d model's eigenvalues are the vertical
+// plane's and the lateral plane's together, and its inputs do not cross planes.
+void expectPlanesDecouple(const VehicleDescription& vehicle, const std::string& what) {
+  const LinearModel vertical{VehicleLayout(vehicle, false, Plane::kVertical)};
+  const LinearModel lateral{VehicleLayout(vehicle, false, Plane::kLateral)};
+  const LinearModel both{VehicleLayout(vehicle, false, Plane::k3d)};
+  ASSERT_EQ(both.getNumStates(), vertical.getNumStates() + lateral.getNumStates()) << what;
+  for (double v : {10.0, 50.0, 100.0}) {
+    std::vector<std::complex<double>> expected = calcEigenvalues(vertical.calcA(v));
+    for (const auto& e : calcEigenvalues(lateral.calcA(v))) expected.push_back(e);
+    EXPECT_LT(calcEigenvalueMismatch(calcEigenvalues(both.calcA(v)), expected), 1e-9)
+        << what << " at " << v << " m/s";
+  }
+  // The vertical profile moves no lateral coordinate and the cross-level no vertical one.
+  const Eigen::MatrixXd b = both.calcB(50.0);
+  const VehicleLayout& layout = both.getLayout();
+  const int n_c = layout.getNumConstrained(), n_f = layout.getNumFree();
+  for (int input = 0; input < 2 * n_c; ++input) {
+    const Coordinate& c = layout.getConstrainedCoordinates()[input % n_c];
+    const bool vertical_input = c.kind == Coordinate::Kind::kWheelsetBounce;
+    for (int k = 0; k < n_f; ++k) {
+      const Coordinate::Kind kind = layout.getFreeCoordinates()[k].kind;
+      const bool vertical_coordinate = kind == Coordinate::Kind::kBounce ||
+                                       kind == Coordinate::Kind::kPitch ||
+                                       kind == Coordinate::Kind::kBending;
+      if (vertical_input == vertical_coordinate) continue;
+      EXPECT_EQ(b(k, input), 0.0) << what << ": " << c.name << " moves "
+                                  << layout.getFreeCoordinates()[k].name;
+    }
+  }
+}
+
+TEST(LinearModelTest, SymmetricVehicleDecouplesIntoThePlanes) {
+  expectPlanesDecouple(loadModel("manchester_benchmark_1.urdf"), "Manchester");
+  const std::string air = test::makeManchesterOnAirSpringsText();
+  ASSERT_FALSE(air.empty());
+  expectPlanesDecouple(loadVehicleFromString(air, "air.urdf"), "Manchester on air springs");
+}
+
+// A body (m, I_x) on two vertical springs k_1 at y = +s and k_2 at y = -s from a wheelset, at
+// the height of its centre of mass:
+//   m z'' + (k_1 + k_2) z + (k_1 - k_2) s phi = 0,  I_x phi'' + (k_1 - k_2) s z + (k_1 + k_2) s^2
+//   phi = 0,
+// whose frequencies are the roots of det(K - w^2 M) = 0. Equal springs decouple them.
+TEST(LinearModelTest, UnequalSidesCoupleBounceAndRollAsTheClosedFormSays) {
+  const double m = 2000.0, i_x = 900.0, s = 0.9, h = 0.8;
+  for (const auto& [k1, k2] : {std::pair<double, double>{4e5, 4e5}, {6e5, 2e5}}) {
+    const test::WheelsetData w;
+    std::string text = test::openRobot("two_springs") + test::formatWheelsetLink("wheelset", w) +
+                       test::formatContact("wheelset", w) +
+                       "<link name=\"body\"><inertial><origin xyz=\"0 0 " + formatNumber(h) +
+                       "\"/><mass value=\"" + formatNumber(m) + "\"/><inertia ixx=\"" +
+                       formatNumber(i_x) +
+                       "\" ixy=\"0\" ixz=\"0\" iyy=\"700\" iyz=\"0\" izz=\"800\"/></inertial>"
+                       "</link>\n<joint name=\"j\" type=\"floating\"><parent link=\"body\"/>"
+                       "<child link=\"wheelset\"/></joint>\n";
+    for (const auto& [name, k, y] : {std::tuple<const char*, double, double>{"left", k1, s},
+                                     {"right", k2, -s}})
+      text += std::string("<rail:spring_damper name=\"") + name + "\" stiffness=\"" +
+              formatNumber(k) + "\" damping=\"0\"><rail:upper link=\"body\" xyz=\"0 " +
+              formatNumber(y) + " " + formatNumber(h) + "\"/><rail:lower link=\"wheelset\" xyz=\"0 " +
+              formatNumber(y) + " " + formatNumber(h) + "\"/></rail:spring_damper>\n";
+    const LinearModel model{
+        VehicleLayout(loadVehicleFromString(text + "</robot>\n", "two.urdf"), false, Plane::k3d)};
+    Eigen::Matrix2d mass, stiffness;
+    mass << m, 0, 0, i_x;
+    stiffness << k1 + k2, (k1 - k2) * s, (k1 - k2) * s, (k1 + k2) * s * s;
+    const Eigen::Vector2d w2 =
+        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d>(stiffness, mass).eigenvalues();
+    const std::vector<std::complex<double>> eigenvalues = calcEigenvalues(model.calcA(20.0));
+    for (int r = 0; r < 2; ++r) {
+      const std::complex<double> expected(0.0, std::sqrt(w2(r)));
+      double nearest = INFINITY;
+      for (const auto& e : eigenvalues) nearest = std::min(nearest, std::abs(e - expected));
+      EXPECT_LT(nearest / std::abs(expected), 1e-9) << "k1 " << k1 << " k2 " << k2;
+    }
+  }
+}
+
+TEST(LinearModelTest, RefusesWhatThePlanesCannotTake) {
+  const VehicleDescription manchester = loadModel("manchester_benchmark_1.urdf");
+  // The vertical plane alone has no contact to need; the lateral one does.
+  const VehicleDescription config1 = loadModel("config1.urdf");
+  EXPECT_NO_THROW(VehicleLayout(config1, false, Plane::kVertical));
+  try {
+    VehicleLayout layout(config1, false, Plane::k3d);
+    ADD_FAILURE() << "config1 has no contact";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs its contact"), std::string::npos) << e.what();
+  }
+  // One side of a pair alone is not symmetric: refused in the lateral plane, taken in 3d.
+  std::string text = test::readManchesterText();
+  const std::string from = "half_spacing=\"1.0\">\n    <rail:upper link=\"bogie_1\" xyz=\"-1.28 0 ";
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(),
+               "half_spacing=\"0\">\n    <rail:upper link=\"bogie_1\" xyz=\"-1.28 1.0 ");
+  const std::string lower = "<rail:lower link=\"wheelset_11\" xyz=\"0 0 ";
+  text.replace(text.find(lower), lower.size(), "<rail:lower link=\"wheelset_11\" xyz=\"0 1.0 ");
+  const VehicleDescription one_sided = loadVehicleFromString(text, "one_sided.urdf");
+  try {
+    VehicleLayout layout(one_sided, false, Plane::kLateral);
+    ADD_FAILURE() << "an element off the centre plane without its mirror image";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("element \"primary_11\": the lateral model takes the "
+                                         "vehicle symmetric"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(LinearModel(VehicleLayout(one_sided, false, Plane::k3d)));
+  EXPECT_THROW(LinearModel(VehicleLayout(manchester, false, Plane::k3d)).calcA(0.0),
+               std::invalid_argument);
+  EXPECT_EQ(parsePlane("3d"), Plane::k3d);
+  EXPECT_THROW(parsePlane("3D"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace railsim
