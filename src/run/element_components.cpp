@@ -69,11 +69,13 @@ std::vector<double> calcRelativeRow(const VehicleLayout& layout, const Suspensio
 
 }  // namespace
 
-std::vector<LinearComponent> calcLinearComponents(const VehicleLayout& layout, int element) {
+std::vector<LinearComponent> calcLinearComponents(const VehicleLayout& layout, int element,
+                                                  bool keep_vertical) {
   const SuspensionElement& e = layout.getVehicle().elements[element];
   std::vector<LinearComponent> components;
   const auto add = [&](const Part& p, std::vector<double> row, bool antisymmetric) {
-    if (isZero(row) || (p.stiffness == 0.0 && p.damping == 0.0 && !p.internal_state)) return;
+    const bool kept = p.internal_state || (keep_vertical && p.direction == Direction::kVertical);
+    if (isZero(row) || (p.stiffness == 0.0 && p.damping == 0.0 && !kept)) return;
     components.push_back({element, p.direction, antisymmetric, std::move(row), p.stiffness,
                           p.damping, p.internal_state ? 0 : -1, -1});
   };

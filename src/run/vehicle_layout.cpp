@@ -72,7 +72,7 @@ void VehicleLayout::checkVertical() const {
       fail(vehicle_, body.source_line,
            linkTag(body) +
                "the vertical model has no ground links or fixed joints (they are for the lateral "
-               "model: railsim stability)");
+               "model: railsim stability, --plane lateral)");
   int free_bodies = 0;
   for (const Body& body : vehicle_.bodies) free_bodies += body.role == BodyRole::kFree;
   if (free_bodies == 0)
@@ -93,7 +93,7 @@ void VehicleLayout::checkLateral() const {
              linkTag(body) +
                  "the lateral model takes the vehicle symmetric about its centre plane; this "
                  "centre of mass is at y = " +
-                 formatNumber(body.com_position_m[1]) + " m, expected 0 (or --plane 3d)");
+                 formatNumber(body.com_position_m[1]) + " m, expected 0 (railsim stability --plane 3d takes it)");
   if (plane_ == Plane::kLateral)
     for (const SuspensionElement& e : v.elements) {
       if (e.upper.offset_from_com_m[1] == 0.0 && e.lower.offset_from_com_m[1] == 0.0) continue;
@@ -105,7 +105,7 @@ void VehicleLayout::checkLateral() const {
                  "this element off it (an end at y = " +
                  formatNumber(e.upper.offset_from_com_m[1] != 0.0 ? e.upper.offset_from_com_m[1]
                                                                   : e.lower.offset_from_com_m[1]) +
-                 " m) has no mirror image (the same element at -y; or --plane 3d)");
+                 " m) has no mirror image (the same element at -y; railsim stability --plane 3d takes it)");
     }
   for (int w : wheelsets_) {
     const Body& body = v.bodies[w];
@@ -270,7 +270,8 @@ void VehicleLayout::buildEnds() {
 
 void VehicleLayout::buildComponents() {
   for (size_t e = 0; e < vehicle_.elements.size(); ++e)
-    for (LinearComponent& c : calcLinearComponents(*this, static_cast<int>(e))) {
+    for (LinearComponent& c : calcLinearComponents(*this, static_cast<int>(e),
+                                                   damper_of_element_[e] >= 0)) {
       if (c.direction == LinearComponent::Direction::kVertical && damper_of_element_[e] >= 0) {
         c.damper = damper_of_element_[e];
         c.damping = 0.0;

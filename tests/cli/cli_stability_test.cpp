@@ -83,7 +83,7 @@ TEST_F(CliStabilityTest, ThreeDimensionalVehicleHasTheLateralPlanesCriticalSpeed
   std::ofstream(off) << text;
   const test::RunResult refused = run("stability " + off.string());
   EXPECT_EQ(refused.status, 2);
-  EXPECT_NE(refused.err.find("centre of mass is at y = 0.1 m, expected 0 (or --plane 3d)"),
+  EXPECT_NE(refused.err.find("centre of mass is at y = 0.1 m, expected 0 (railsim stability --plane 3d takes it)"),
             std::string::npos)
       << refused.err;
   const test::RunResult coupled = run("stability " + off.string() + " --plane 3d");

@@ -169,7 +169,9 @@ TEST(LinearModelTest, RefusesWhatThePlanesCannotTake) {
   text.replace(at, from.size(),
                "half_spacing=\"0\">\n    <rail:upper link=\"bogie_1\" xyz=\"-1.28 1.0 ");
   const std::string lower = "<rail:lower link=\"wheelset_11\" xyz=\"0 0 ";
-  text.replace(text.find(lower), lower.size(), "<rail:lower link=\"wheelset_11\" xyz=\"0 1.0 ");
+  const size_t lower_at = text.find(lower, at);
+  ASSERT_NE(lower_at, std::string::npos);
+  text.replace(lower_at, lower.size(), "<rail:lower link=\"wheelset_11\" xyz=\"0 1.0 ");
   const VehicleDescription one_sided = loadVehicleFromString(text, "one_sided.urdf");
   try {
     VehicleLayout layout(one_sided, false, Plane::kLateral);
