@@ -1,5 +1,6 @@
 #include "run/lateral_layout.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,55 +18,52 @@ namespace {
 }  // namespace
 
 LateralLayout::LateralLayout(VehicleDescription vehicle) : vehicle_(std::move(vehicle)) {
-  buildCoordinates();
-  buildRows();
-  check();
+  checkEnds();
+  // The rest of the checks (contact, inertia, symmetry of the bodies) and the rows are the
+  // lateral plane's of VehicleLayout.
+  buildFrom(VehicleLayout(vehicle_, false, Plane::kLateral));
 }
 
-void LateralLayout::buildCoordinates() {
-  for (size_t b = 0; b < vehicle_.bodies.size(); ++b) {
-    const Body& body = vehicle_.bodies[b];
-    if (body.role == BodyRole::kWheelset) wheelsets_.push_back(static_cast<int>(b));
-    if (body.role == BodyRole::kGround || body.welded_to >= 0) continue;
-    const int i = static_cast<int>(b);
-    coordinates_.push_back({LateralCoordinate::Kind::kLateral, i, body.name + ".y"});
-    if (body.role == BodyRole::kFree)
-      coordinates_.push_back({LateralCoordinate::Kind::kRoll, i, body.name + ".roll"});
-    coordinates_.push_back({LateralCoordinate::Kind::kYaw, i, body.name + ".yaw"});
-  }
-}
-
-void LateralLayout::buildRows() {
-  const size_t n = coordinates_.size(), n_w = wheelsets_.size();
-  rows_.assign(vehicle_.bodies.size(),
-               {std::vector<double>(n, 0.0), std::vector<double>(n, 0.0),
-                std::vector<double>(n, 0.0), std::vector<double>(n_w, 0.0)});
-  for (size_t i = 0; i < n_w; ++i)
-    if (vehicle_.bodies[wheelsets_[i]].welded_to < 0) rows_[wheelsets_[i]].track_roll[i] = 1.0;
-  for (size_t k = 0; k < n; ++k) {
-    LateralRows& rows = rows_[coordinates_[k].body];
-    switch (coordinates_[k].kind) {
-      case LateralCoordinate::Kind::kLateral:
-        rows.y[k] = 1.0;
-        break;
-      case LateralCoordinate::Kind::kRoll:
-        rows.roll[k] = 1.0;
-        break;
-      case LateralCoordinate::Kind::kYaw:
-        rows.yaw[k] = 1.0;
+void LateralLayout::buildFrom(const VehicleLayout& layout) {
+  wheelsets_ = layout.getWheelsets();
+  const int n_c = layout.getNumConstrained();
+  for (const Coordinate& c : layout.getFreeCoordinates()) {
+    switch (c.kind) {
+      case Coordinate::Kind::kLateral:
+        coordinates_.push_back({LateralCoordinate::Kind::kLateral, c.body, c.name});
+        continue;
+      case Coordinate::Kind::kRoll:
+        coordinates_.push_back({LateralCoordinate::Kind::kRoll, c.body, c.name});
+        continue;
+      case Coordinate::Kind::kYaw:
+        coordinates_.push_back({LateralCoordinate::Kind::kYaw, c.body, c.name});
+        continue;
+      case Coordinate::Kind::kWheelsetBounce:
+      case Coordinate::Kind::kWheelsetRoll:
+      case Coordinate::Kind::kBounce:
+      case Coordinate::Kind::kPitch:
+      case Coordinate::Kind::kBending:
         break;
     }
+    throw std::logic_error("the lateral plane has a coordinate " + c.name);
   }
-  // A welded body: its host's rows at the offset between the two centres of mass.
+  // The layout's rows over x = {x_C; x_F}: the free part is q, the constrained one (the roll of
+  // each wheelset on its own mobilizer) the track's roll under that wheelset.
+  const auto freePart = [n_c](const std::vector<double>& row) {
+    return std::vector<double>(row.begin() + n_c, row.end());
+  };
   for (size_t b = 0; b < vehicle_.bodies.size(); ++b) {
-    const Body& body = vehicle_.bodies[b];
-    if (body.welded_to < 0) continue;
-    const Vec3& host = vehicle_.bodies[body.welded_to].com_position_m;
-    const Vec3 offset = {body.com_position_m[0] - host[0], body.com_position_m[1] - host[1],
-                         body.com_position_m[2] - host[2]};
-    rows_[b].y = calcLateralRow(body.welded_to, offset);
-    rows_[b].roll = rows_[body.welded_to].roll;
-    rows_[b].yaw = rows_[body.welded_to].yaw;
+    const BodyMotion& m = layout.getMotion(static_cast<int>(b));
+    LateralRows rows{freePart(m.y), freePart(m.roll), freePart(m.yaw),
+                     std::vector<double>(wheelsets_.size(), 0.0)};
+    for (int k = 0; k < n_c; ++k) {
+      const int w = static_cast<int>(
+          std::find(wheelsets_.begin(), wheelsets_.end(),
+                    layout.getConstrainedCoordinates()[k].body) -
+          wheelsets_.begin());
+      rows.track_roll[w] = m.roll[k];
+    }
+    rows_.push_back(std::move(rows));
   }
 }
 
@@ -102,7 +100,7 @@ double LateralLayout::getWheelLoad(int wheelset) const {
   return vehicle_.calcStaticWheelLoad(wheelset);
 }
 
-void LateralLayout::check() const {
+void LateralLayout::checkEnds() const {
   const VehicleDescription& v = vehicle_;
   for (const SuspensionElement& e : v.elements)
     for (const ElementEnd* end : {&e.upper, &e.lower})
@@ -112,8 +110,6 @@ void LateralLayout::check() const {
                  "\": the lateral model takes elements as symmetric pairs about the centre "
                  "plane (y = 0, the pair's spread in half_spacing); an end is at y = " +
                  formatNumber(end->offset_from_com_m[1]) + " m");
-  // The rest (contact, inertia, symmetry of the bodies) as the lateral plane of VehicleLayout.
-  VehicleLayout(vehicle_, false, Plane::kLateral);
 }
 
 }  // namespace railsim

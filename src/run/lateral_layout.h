@@ -18,6 +18,8 @@
 
 namespace railsim {
 
+class VehicleLayout;
+
 struct LateralCoordinate {
   enum class Kind { kLateral, kRoll, kYaw };
   Kind kind;
@@ -59,9 +61,9 @@ class LateralLayout {
   double getWheelLoad(int wheelset) const;
 
  private:
-  void buildCoordinates();
-  void buildRows();
-  void check() const;
+  void checkEnds() const;
+  // Coordinates, wheelsets and rows from the lateral plane of the one layout.
+  void buildFrom(const VehicleLayout& layout);
 
   VehicleDescription vehicle_;
   std::vector<LateralCoordinate> coordinates_;

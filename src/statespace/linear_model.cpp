@@ -126,13 +126,16 @@ Eigen::MatrixXd LinearModel::solveMass(const Eigen::MatrixXd& free_rows) const {
   return free_mass_.solve(free_rows);
 }
 
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> LinearModel::calcMatricesAtSpeed(
+    double speed_m_s) const {
+  if (!hasContact()) return {damping_, stiffness_};
+  requireLateralSpeed(speed_m_s);
+  return {damping_ + contact_damping_ / speed_m_s, stiffness_ + contact_stiffness_};
+}
+
 Eigen::MatrixXd LinearModel::calcA(double speed_m_s) const {
   const int n_c = layout_.getNumConstrained(), n_f = getNumFree(), n_y = getNumInternalStates();
-  Eigen::MatrixXd c = damping_, k = stiffness_ + contact_stiffness_;
-  if (hasContact()) {
-    requireLateralSpeed(speed_m_s);
-    c += contact_damping_ / speed_m_s;
-  }
+  const auto [c, k] = calcMatricesAtSpeed(speed_m_s);
   return assembleSecondOrderA(free_mass_, getBlock(c, n_c, n_c, n_f, n_f),
                               getBlock(k, n_c, n_c, n_f, n_f), getBlock(q_y_, n_c, 0, n_f, n_y),
                               n1_, getBlock(n2_, 0, n_c, n_y, n_f), n3_);
@@ -141,11 +144,7 @@ Eigen::MatrixXd LinearModel::calcA(double speed_m_s) const {
 Eigen::MatrixXd LinearModel::calcB(double speed_m_s) const {
   const int n_c = layout_.getNumConstrained(), n_f = getNumFree(), n_y = getNumInternalStates();
   const int n_a = static_cast<int>(q_a_.cols());
-  Eigen::MatrixXd c = damping_, k = stiffness_ + contact_stiffness_;
-  if (hasContact()) {
-    requireLateralSpeed(speed_m_s);
-    c += contact_damping_ / speed_m_s;
-  }
+  const auto [c, k] = calcMatricesAtSpeed(speed_m_s);
   Eigen::MatrixXd b = Eigen::MatrixXd::Zero(getNumStates(), getNumInputs());
   if (n_c > 0) {
     b.block(0, 0, n_f, n_c) = -solveMass(getBlock(c, n_c, 0, n_f, n_c));

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <utility>
 #include <vector>
 
 #include "model/wheel_rail_contact.h"
@@ -59,6 +60,8 @@ class LinearModel {
   void assembleComponents();
   void assembleContact();
   Eigen::MatrixXd solveMass(const Eigen::MatrixXd& free_rows) const;
+  // C + C_c / V and K + K_c over the whole x (the suspension's alone without contact).
+  std::pair<Eigen::MatrixXd, Eigen::MatrixXd> calcMatricesAtSpeed(double speed_m_s) const;
 
   VehicleLayout layout_;
   std::vector<ContactCoefficients> contacts_;
