@@ -94,18 +94,29 @@ void VehicleLayout::checkLateral() const {
                  "the lateral model takes the vehicle symmetric about its centre plane; this "
                  "centre of mass is at y = " +
                  formatNumber(body.com_position_m[1]) + " m, expected 0 (railsim stability --plane 3d takes it)");
+  // Each element off the centre plane is paired with its own mirror image, one to one.
+  std::vector<bool> paired(v.elements.size(), false);
   if (plane_ == Plane::kLateral)
-    for (const SuspensionElement& e : v.elements) {
-      if (e.upper.offset_from_com_m[1] == 0.0 && e.lower.offset_from_com_m[1] == 0.0) continue;
-      if (std::none_of(v.elements.begin(), v.elements.end(),
-                       [&](const SuspensionElement& f) { return isMirrorImage(e, f); }))
+    for (size_t i = 0; i < v.elements.size(); ++i) {
+      const SuspensionElement& e = v.elements[i];
+      if (paired[i] ||
+          (e.upper.offset_from_com_m[1] == 0.0 && e.lower.offset_from_com_m[1] == 0.0))
+        continue;
+      size_t j = 0;
+      while (j < v.elements.size() && (paired[j] || j == i || !isMirrorImage(e, v.elements[j])))
+        ++j;
+      if (j < v.elements.size()) {
+        paired[i] = paired[j] = true;
+      } else {
         fail(v, e.source_line,
              "element \"" + e.name +
                  "\": the lateral model takes the vehicle symmetric about its centre plane, and "
                  "this element off it (an end at y = " +
                  formatNumber(e.upper.offset_from_com_m[1] != 0.0 ? e.upper.offset_from_com_m[1]
                                                                   : e.lower.offset_from_com_m[1]) +
-                 " m) has no mirror image (the same element at -y; railsim stability --plane 3d takes it)");
+                 " m) has no mirror image (the same element at -y; railsim stability --plane 3d "
+                 "takes it)");
+      }
     }
   for (int w : wheelsets_) {
     const Body& body = v.bodies[w];

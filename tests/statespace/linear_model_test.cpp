@@ -71,6 +71,22 @@ TEST(LinearModelTest, VerticalPlaneIsTheThesisModel) {
     }
 }
 
+// A semi-active damper on an element with no vertical spring or damper of its own (a damper
+// alone between bogie and wheelset) keeps its input: the element's vertical part stays.
+TEST(LinearModelTest, ASemiActiveDamperWithoutASpringKeepsItsInput) {
+  std::string text = test::readText(test::sourcePath("models/config1.urdf"));
+  const std::string from = "name=\"primary_11\" stiffness=\"2400000\" damping=\"5000\"";
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "name=\"primary_11\" lateral_stiffness=\"0\"");
+  const VehicleLayout layout(loadVehicleFromString(text, "damper_alone.urdf"), true);
+  const StateSpaceModel thesis(layout);
+  const LinearModel model(layout);
+  ASSERT_GT(thesis.getBF().col(0).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LT(calcRelativeDifference(model.calcBF(), thesis.getBF()), 1e-14);
+  EXPECT_LT(calcRelativeDifference(model.calcA(0.0), thesis.getA()), 1e-14);
+}
+
 // A vehicle symmetric about its centre plane: the 3d model's eigenvalues are the vertical
 // plane's and the lateral plane's together, and its inputs do not cross planes.
 void expectPlanesDecouple(const VehicleDescription& vehicle, const std::string& what) {
@@ -138,6 +154,17 @@ TEST(LinearModelTest, UnequalSidesCoupleBounceAndRollAsTheClosedFormSays) {
     Eigen::Matrix2d mass, stiffness;
     mass << m, 0, 0, i_x;
     stiffness << k1 + k2, (k1 - k2) * s, (k1 - k2) * s, (k1 + k2) * s * s;
+    // The coupling's sign: the spring at +s lifts the body's left side, z + s phi.
+    const VehicleLayout& layout = model.getLayout();
+    int z = -1, roll = -1;
+    for (int c = 0; c < layout.getNumFree(); ++c) {
+      const Coordinate& coordinate = layout.getFreeCoordinates()[c];
+      if (coordinate.name == "body.z") z = layout.getNumConstrained() + c;
+      if (coordinate.name == "body.roll") roll = layout.getNumConstrained() + c;
+    }
+    ASSERT_GE(z, 0);
+    ASSERT_GE(roll, 0);
+    EXPECT_NEAR(model.getStiffnessMatrix()(z, roll), (k1 - k2) * s, 1e-6 * k1 * s);
     const Eigen::Vector2d w2 =
         Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d>(stiffness, mass).eigenvalues();
     const std::vector<std::complex<double>> eigenvalues = calcEigenvalues(model.calcA(20.0));
@@ -147,6 +174,46 @@ TEST(LinearModelTest, UnequalSidesCoupleBounceAndRollAsTheClosedFormSays) {
       for (const auto& e : eigenvalues) nearest = std::min(nearest, std::abs(e - expected));
       EXPECT_LT(nearest / std::abs(expected), 1e-9) << "k1 " << k1 << " k2 " << k2;
     }
+  }
+}
+
+// A pair across the track (half_spacing) is its two sides: primary_11 of the Manchester vehicle
+// written as a left and a right element with half its values each gives the same eigenvalues in
+// every plane; the lateral plane takes the two sides as mirror images, but not a third one.
+TEST(LinearModelTest, APairIsItsTwoSides) {
+  const std::string text = test::readManchesterText();
+  const std::string pair =
+      "<rail:spring_damper name=\"primary_11\" stiffness=\"2440000\" damping=\"8000\" "
+      "lateral_stiffness=\"7768000\" longitudinal_stiffness=\"62782000\" half_spacing=\"1.0\">\n"
+      "    <rail:upper link=\"bogie_1\" xyz=\"-1.28 0 0.46\"/><rail:lower link=\"wheelset_11\" "
+      "xyz=\"0 0 0.46\"/>\n  </rail:spring_damper>";
+  const size_t at = text.find(pair);
+  ASSERT_NE(at, std::string::npos);
+  const auto side = [](const std::string& name, const std::string& y) {
+    return "<rail:spring_damper name=\"" + name +
+           "\" stiffness=\"1220000\" damping=\"4000\" lateral_stiffness=\"3884000\" "
+           "longitudinal_stiffness=\"31391000\"><rail:upper link=\"bogie_1\" xyz=\"-1.28 " +
+           y + " 0.46\"/><rail:lower link=\"wheelset_11\" xyz=\"0 " + y +
+           " 0.46\"/></rail:spring_damper>\n";
+  };
+  std::string sides = text;
+  sides.replace(at, pair.size(), side("primary_11_left", "1.0") + side("primary_11_right", "-1.0"));
+  const VehicleDescription paired = loadVehicleFromString(text, "pair.urdf");
+  const VehicleDescription split = loadVehicleFromString(sides, "sides.urdf");
+  for (Plane plane : {Plane::kVertical, Plane::kLateral, Plane::k3d}) {
+    const LinearModel a{VehicleLayout(paired, false, plane)};
+    const LinearModel b{VehicleLayout(split, false, plane)};
+    EXPECT_LT(calcEigenvalueMismatch(calcEigenvalues(b.calcA(50.0)), calcEigenvalues(a.calcA(50.0))),
+              1e-9)
+        << getPlaneName(plane);
+  }
+  std::string third = sides;
+  third.replace(at, 0, side("primary_11_extra", "1.0"));
+  try {
+    VehicleLayout layout(loadVehicleFromString(third, "third.urdf"), false, Plane::kLateral);
+    ADD_FAILURE() << "a third side without its mirror image";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no mirror image"), std::string::npos) << e.what();
   }
 }
 
