@@ -17,6 +17,7 @@ add_library(railsim_core STATIC
   run/lateral_layout.cpp
   run/plane.cpp
   run/element_components.cpp
+  run/static_loads.cpp
   run/engine.cpp
   run/time_history.cpp
   run/simulation_options.cpp

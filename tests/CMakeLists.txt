@@ -32,6 +32,7 @@ add_executable(railsim_tests
   run/controlled_engines_test.cpp
   run/sampled_control_test.cpp
   run/element_damper_force_test.cpp
+  run/static_loads_test.cpp
   run/long_run_invariants_test.cpp
   run/non_finite_run_test.cpp
   simbody/semi_active_damper_test.cpp

@@ -104,7 +104,8 @@ int simulateLateral(const Arguments& args, EngineKind engine, const SimulationOp
                        "and cross-level, --track ore-b176-low|ore-b176-high, --seed, --band)");
   const std::string& path = args.positional()[0];
   const VehicleDescription vehicle = loadVehicle(path);
-  const LateralLayout layout(vehicle);
+  const WeightTerms weight = getWeightTerms(args);
+  const LateralLayout layout(vehicle, weight);
   const std::unique_ptr<LateralEngine> runner = makeLateralEngine(engine, layout);
   try {
     checkSimulationOptions(options, layout.getChannelNames().size());
@@ -139,6 +140,7 @@ int simulateLateral(const Arguments& args, EngineKind engine, const SimulationOp
     histories.push_back(runner->simulate(speed, LateralExcitation{a, c}, options));
     histories.back().notes = {"railsim simulate " + path,
                               "plane=lateral",
+                              std::string("weight_terms=") + getWeightTermsName(weight),
                               std::string("engine=") + getEngineName(engine),
                               "speed_km_h=" + formatNumber(speed * 3.6),
                               "track=" + name + " alignment and cross-level",
@@ -164,7 +166,8 @@ int simulateLateral(const Arguments& args, EngineKind engine, const SimulationOp
 
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out) {
   std::set<std::string> known = {"--engine", "--duration", "--dt",       "--accuracy", "--modes",
-                                 "--csv",    "--substeps", "--max-wall", "--mat",      "--plane"};
+                                 "--csv",    "--substeps", "--max-wall", "--mat",      "--plane",
+                                 "--weight-terms"};
   known.insert(std::begin(kNamedTrackOptions), std::end(kNamedTrackOptions));
   known.insert(std::begin(kRunTrackOptions), std::end(kRunTrackOptions));
   known.insert(std::begin(kControlOptions), std::end(kControlOptions));
@@ -186,6 +189,9 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
     return simulateLateral(args, engine, options, speeds, csv_paths, mat_paths, out);
   if (plane != "vertical")
     throw UsageError("--plane: expected vertical or lateral, got \"" + plane + "\"");
+  if (args.has("--weight-terms"))
+    throw UsageError("--weight-terms: the vertical plane's engines are the thesis's model, "
+                     "without them (an option of --plane lateral)");
   LoadOptions load;
   load.bending_modes = args.getInt("--modes", 0, 1, 10);
   const std::string& path = args.positional()[0];

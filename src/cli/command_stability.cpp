@@ -1,8 +1,9 @@
 // railsim stability MODEL [--plane lateral|3d] [--engine E] [--speeds V1:V2:N] [--csv FILE]
-// [--mat FILE]: the lateral plane's (or the coupled 3d vehicle's) eigenvalues against speed and
+// [--mat FILE] [--weight-terms none|roll|all]: the lateral plane's (or the coupled 3d vehicle's) eigenvalues against speed and
 // the linear critical speed (issues 13, 20).
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -72,8 +73,8 @@ std::string formatCsv(const std::vector<LocusPoint>& locus) {
 
 void writeContacts(std::ostream& out, const LinearModel& model) {
   const VehicleLayout& layout = model.getLayout();
-  out << "contact per wheel     load [kN]  a x b [mm]   f11 [MN]   f22 [MN] f23 [kN m]"
-         " f33 [kN m^2]  k_grav [kN/m] (per wheelset)\n";
+  out << "contact per wheel     load L/R [kN]    a x b [mm]   f11 [MN]   f22 [MN] f23 [kN m]"
+         " f33 [kN m^2]  k_grav [kN/m] (per wheelset; f the mean of its two wheels)\n";
   for (size_t i = 0; i < layout.getWheelsets().size(); ++i) {
     const int w = layout.getWheelsets()[i];
     const ContactCoefficients& c = model.getContacts()[i];
@@ -83,7 +84,12 @@ void writeContacts(std::ostream& out, const LinearModel& model) {
                                     : "given";
     std::string name = layout.getVehicle().bodies[w].name;
     name.resize(std::max<size_t>(name.size() + 1, 20), ' ');
-    out << name << formatNumber(layout.getWheelLoad(w) / 1e3, "%9.2f") << "  " << ellipse << "  "
+    const WheelLoads q = layout.getWheelLoads(w);
+    const double given = layout.getVehicle().bodies[w].contact.wheel_load_N;
+    const std::string loads = given > 0.0 ? formatNumber(given / 1e3, "%7.2f") + " given"
+                                          : formatNumber(q.left_N / 1e3, "%7.2f") + "/" +
+                                                formatNumber(q.right_N / 1e3, "%-7.2f");
+    out << name << std::left << std::setw(15) << loads << std::right << "  " << ellipse << "  "
         << formatNumber(c.f11_N / 1e6, "%9.3f") << "  " << formatNumber(c.f22_N / 1e6, "%9.3f")
         << "  " << formatNumber(c.f23_N_m / 1e3, "%9.3f") << "  "
         << formatNumber(c.f33_N_m2 / 1e3, "%11.4f") << "  "
@@ -94,7 +100,7 @@ void writeContacts(std::ostream& out, const LinearModel& model) {
 }  // namespace
 
 int runStabilityCommand(const std::vector<std::string>& words, std::ostream& out) {
-  const Arguments args(words, {"--engine", "--speeds", "--csv", "--mat", "--plane"});
+  const Arguments args(words, {"--engine", "--speeds", "--csv", "--mat", "--plane", "--weight-terms"});
   const TableOutput output(args);
   if (args.positional().size() != 1) throw UsageError("stability expects one MODEL file");
   const EngineKind kind = getEngine(args);
@@ -109,11 +115,12 @@ int runStabilityCommand(const std::vector<std::string>& words, std::ostream& out
   const SpeedRange range = args.has("--speeds") ? parseSpeeds(args.get("--speeds")) : SpeedRange();
   const std::string& path = args.positional()[0];
   const VehicleDescription vehicle = loadVehicle(path);
-  const LinearModel model{VehicleLayout(vehicle, false, plane)};
+  const WeightTerms weight = getWeightTerms(args);
+  const LinearModel model{VehicleLayout(vehicle, false, plane, weight)};
   // The lateral plane on either engine; 3d on the linear model of both planes.
   std::optional<LateralLayout> lateral;
   std::unique_ptr<LateralEngine> engine;
-  if (plane == Plane::kLateral) engine = makeLateralEngine(kind, lateral.emplace(vehicle));
+  if (plane == Plane::kLateral) engine = makeLateralEngine(kind, lateral.emplace(vehicle, weight));
   const StateMatrixAtSpeed calc_a = [&](double v) {
     return engine ? engine->calcStateMatrix(v) : model.calcA(v);
   };
@@ -130,7 +137,8 @@ int runStabilityCommand(const std::vector<std::string>& words, std::ostream& out
       << ", "
       << (kind == EngineKind::kSimbody ? "Simbody multibody model, linearized numerically"
                                        : "state-space model (hand-assembled)")
-      << ", " << model.getNumFree() << " coordinates\n\n";
+      << ", " << model.getNumFree() << " coordinates, weight terms: " << getWeightTermsName(weight)
+      << "\n\n";
   writeContacts(out, model);
   out << "\nleast stable oscillatory mode (largest real part) at each speed\n"
          "  speed [km/h]      f [Hz]   damping ratio   modes\n";

@@ -37,7 +37,7 @@ constexpr const char* kUsage =
     "      fit the track's level to the thesis's passive rows, or K_PC to a force ratio\n"
     "  railsim validate MODEL [--modes N] [--controller NAME|PATH.so ...]\n"
     "  railsim stability MODEL [--plane lateral|3d] [--engine E] [--speeds V1:V2:N] [--csv F]\n"
-    "      [--mat F]\n"
+    "      [--mat F] [--weight-terms none|roll|all]\n"
     "      lateral (or coupled 3d) eigenvalues against speed (km/h) and the linear critical\n"
     "      speed\n"
     "  railsim frf MODEL (--speed KMH | --wavelength M) [--fmin F] [--fmax F] [--csv FILE]\n"

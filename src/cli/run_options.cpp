@@ -48,6 +48,14 @@ EngineKind getEngine(const Arguments& args) {
   }
 }
 
+WeightTerms getWeightTerms(const Arguments& args) {
+  try {
+    return parseWeightTerms(args.get("--weight-terms", "roll"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--weight-terms: ") + e.what());
+  }
+}
+
 std::optional<ControlOptions> getControlOptions(const Arguments& args) {
   const std::string name = args.get("--controller", "passive");
   if (name == "passive") {

@@ -16,6 +16,7 @@
 #include "run/control_request.h"
 #include "run/engine.h"
 #include "run/simulation_options.h"
+#include "run/static_loads.h"
 
 namespace railsim {
 
@@ -24,6 +25,9 @@ int getJobs(const Arguments& args);
 
 // --engine statespace|simbody (default statespace); throws UsageError otherwise.
 EngineKind getEngine(const Arguments& args);
+
+// --weight-terms none|roll|all (default roll; run/static_loads.h); throws UsageError otherwise.
+WeightTerms getWeightTerms(const Arguments& args);
 
 inline constexpr const char* kControlOptions[] = {"--controller", "--kpc", "--sample-time",
                                                   "--param",      "--tau", "--accel-filter"};

@@ -21,16 +21,4 @@ std::set<int> VehicleDescription::findBogies() const {
   return bogies;
 }
 
-double VehicleDescription::calcStaticWheelLoad(int wheelset) const {
-  const WheelRailContact& contact = bodies[wheelset].contact;
-  if (contact.wheel_load_N > 0.0) return contact.wheel_load_N;
-  double mass = 0.0;
-  int wheelsets = 0;
-  for (const Body& body : bodies) {
-    if (body.role != BodyRole::kGround) mass += body.mass_kg;
-    wheelsets += body.role == BodyRole::kWheelset;
-  }
-  return mass * kGravity_m_s2 / (2.0 * wheelsets);
-}
-
 }  // namespace railsim

@@ -36,7 +36,7 @@ struct WheelRailContact {
   double conicity = 0.0;               // lambda
   double f11_N = 0.0, f22_N = 0.0, f23_N_m = 0.0, f33_N_m2 = 0.0;  // given; 0: from Kalker
   bool spin = false;                                               // f23, f33 enter the equations
-  double wheel_load_N = 0.0;                  // 0: the static share of the vehicle's weight
+  double wheel_load_N = 0.0;                  // 0: the wheel's load at rest (run/static_loads.h)
   double rail_transverse_radius_m = 0.3;      // rail head's crown radius
   double wheel_transverse_radius_m = 0.0;     // 0: a cone (infinite)
   double youngs_modulus_Pa = 2.1e11;          // steel on steel
@@ -157,9 +157,6 @@ struct VehicleDescription {
   int findBody(const std::string& name) const;
   // The bogies: free bodies that a suspension element joins to a wheelset.
   std::set<int> findBogies() const;
-  // A wheel's static load of wheelset `wheelset`: its contact's given one, else the weight of
-  // every body that is not ground shared by all the wheels, N.
-  double calcStaticWheelLoad(int wheelset) const;
 };
 
 }  // namespace railsim

@@ -141,4 +141,20 @@ ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, dou
   return c;
 }
 
+ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, double left_load_N,
+                                            double right_load_N) {
+  ContactCoefficients left = calcContactCoefficients(contact, left_load_N);
+  left.ellipse_right = left.ellipse;
+  if (contact.wheel_load_N > 0.0 || left_load_N == right_load_N) return left;
+  const ContactCoefficients right = calcContactCoefficients(contact, right_load_N);
+  ContactCoefficients c = left;
+  c.f11_N = 0.5 * (left.f11_N + right.f11_N), c.f22_N = 0.5 * (left.f22_N + right.f22_N);
+  c.f23_N_m = 0.5 * (left.f23_N_m + right.f23_N_m);
+  c.f33_N_m2 = 0.5 * (left.f33_N_m2 + right.f33_N_m2);
+  c.gravitational_stiffness_N_m =
+      0.5 * (left.gravitational_stiffness_N_m + right.gravitational_stiffness_N_m);
+  c.ellipse_right = right.ellipse;
+  return c;
+}
+
 }  // namespace railsim

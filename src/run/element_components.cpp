@@ -114,4 +114,17 @@ bool hasPassiveViscousPart(ElementKind kind) {
   return false;
 }
 
+double calcStaticVerticalStiffness(const SuspensionElement& e) {
+  switch (e.kind) {
+    case ElementKind::kSpringDamper:
+      return e.stiffness_N_per_m;
+    case ElementKind::kNishimuraAirSpring: {
+      const double series = e.upper_stiffness_N_per_m + e.lower_stiffness_N_per_m;
+      return e.stiffness_N_per_m +
+             (series > 0.0 ? e.upper_stiffness_N_per_m * e.lower_stiffness_N_per_m / series : 0.0);
+    }
+  }
+  return 0.0;
+}
+
 }  // namespace railsim

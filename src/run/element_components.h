@@ -31,4 +31,9 @@ std::vector<LinearComponent> calcLinearComponents(const VehicleLayout& layout, i
 // spring-damper's c), as opposed to a damper in series inside an internal state (an air spring).
 bool hasPassiveViscousPart(ElementKind kind);
 
+// The element's vertical stiffness at rest (N/m, the pair's total): a spring-damper's k, a
+// Nishimura air spring's main spring with its upper and lower springs in series beside it,
+// k + k_U k_L / (k_U + k_L) (its damper carries nothing at rest).
+double calcStaticVerticalStiffness(const SuspensionElement& e);
+
 }  // namespace railsim

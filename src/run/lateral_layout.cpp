@@ -17,11 +17,11 @@ namespace {
 
 }  // namespace
 
-LateralLayout::LateralLayout(VehicleDescription vehicle) : vehicle_(std::move(vehicle)) {
-  checkEnds();
-  // The rest of the checks (contact, inertia, symmetry of the bodies) and the rows are the
-  // lateral plane's of VehicleLayout.
-  buildFrom(VehicleLayout(vehicle_, false, Plane::kLateral));
+LateralLayout::LateralLayout(VehicleDescription vehicle, WeightTerms weight)
+    // The rest of the checks (contact, inertia, symmetry of the bodies) and the rows are the
+    // lateral plane's of VehicleLayout.
+    : layout_(checkEnds(vehicle), false, Plane::kLateral, weight) {
+  buildFrom(layout_);
 }
 
 void LateralLayout::buildFrom(const VehicleLayout& layout) {
@@ -52,7 +52,7 @@ void LateralLayout::buildFrom(const VehicleLayout& layout) {
   const auto freePart = [n_c](const std::vector<double>& row) {
     return std::vector<double>(row.begin() + n_c, row.end());
   };
-  for (size_t b = 0; b < vehicle_.bodies.size(); ++b) {
+  for (size_t b = 0; b < getVehicle().bodies.size(); ++b) {
     const BodyMotion& m = layout.getMotion(static_cast<int>(b));
     LateralRows rows{freePart(m.y), freePart(m.roll), freePart(m.yaw),
                      std::vector<double>(wheelsets_.size(), 0.0)};
@@ -85,8 +85,8 @@ std::vector<std::string> LateralLayout::getChannelNames() const {
   std::vector<std::string> names = {"time_s"};
   for (const LateralCoordinate& c : coordinates_) names.push_back(c.name);
   for (const LateralCoordinate& c : coordinates_) names.push_back(c.name + ".acc");
-  for (int w : wheelsets_) names.push_back(vehicle_.bodies[w].name + ".alignment");
-  for (int w : wheelsets_) names.push_back(vehicle_.bodies[w].name + ".cross_level");
+  for (int w : wheelsets_) names.push_back(getVehicle().bodies[w].name + ".alignment");
+  for (int w : wheelsets_) names.push_back(getVehicle().bodies[w].name + ".cross_level");
   return names;
 }
 
@@ -96,12 +96,7 @@ void requireLateralSpeed(double speed_m_s) {
                                 std::to_string(speed_m_s) + " m/s");
 }
 
-double LateralLayout::getWheelLoad(int wheelset) const {
-  return vehicle_.calcStaticWheelLoad(wheelset);
-}
-
-void LateralLayout::checkEnds() const {
-  const VehicleDescription& v = vehicle_;
+const VehicleDescription& LateralLayout::checkEnds(const VehicleDescription& v) {
   for (const SuspensionElement& e : v.elements)
     for (const ElementEnd* end : {&e.upper, &e.lower})
       if (end->offset_from_com_m[1] != 0.0)
@@ -110,6 +105,7 @@ void LateralLayout::checkEnds() const {
                  "\": the lateral model takes elements as symmetric pairs about the centre "
                  "plane (y = 0, the pair's spread in half_spacing); an end is at y = " +
                  formatNumber(end->offset_from_com_m[1]) + " m");
+  return v;
 }
 
 }  // namespace railsim

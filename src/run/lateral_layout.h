@@ -15,10 +15,9 @@
 #include <vector>
 
 #include "model/vehicle_description.h"
+#include "run/vehicle_layout.h"
 
 namespace railsim {
-
-class VehicleLayout;
 
 struct LateralCoordinate {
   enum class Kind { kLateral, kRoll, kYaw };
@@ -39,10 +38,14 @@ class LateralLayout {
  public:
   // Throws ModelError "FILE:LINE: <link ...>: what" for a vehicle the lateral model cannot take:
   // a wheelset without contact data or without mass and yaw inertia, an element end off the
-  // centre plane (y != 0: elements are symmetric pairs, see half_spacing), no coordinate at all.
-  explicit LateralLayout(VehicleDescription vehicle);
+  // centre plane (y != 0: elements are symmetric pairs, see half_spacing), no coordinate at all;
+  // and VehicleLayout's for the lateral plane with `weight` (its statics among them).
+  explicit LateralLayout(VehicleDescription vehicle, WeightTerms weight = WeightTerms::kRoll);
 
-  const VehicleDescription& getVehicle() const { return vehicle_; }
+  const VehicleDescription& getVehicle() const { return layout_.getVehicle(); }
+  // The one layout's lateral plane, of which this is a view (its wheel loads, contact
+  // coefficients and weight forces).
+  const VehicleLayout& getLayout() const { return layout_; }
   const std::vector<LateralCoordinate>& getCoordinates() const { return coordinates_; }
   int getNumCoordinates() const { return static_cast<int>(coordinates_.size()); }
   const LateralRows& getRows(int body) const { return rows_[body]; }
@@ -51,21 +54,19 @@ class LateralLayout {
   std::vector<double> calcLateralRow(int body, const Vec3& offset) const;
   std::vector<double> calcTrackLateralRow(int body, const Vec3& offset) const;
 
-  // The wheelsets (body indices) in file order, all in contact, and a wheel's static load: the
-  // given one, else the weight of every body that is not ground shared by all the wheels.
+  // The wheelsets (body indices) in file order, all in contact.
   const std::vector<int>& getWheelsets() const { return wheelsets_; }
   // The recorded channels, in order: time_s; every coordinate (m, rad); every coordinate's
   // acceleration "<coordinate>.acc"; each wheelset's "<wheelset>.alignment" [m] and
   // "<wheelset>.cross_level" [rad].
   std::vector<std::string> getChannelNames() const;
-  double getWheelLoad(int wheelset) const;
 
  private:
-  void checkEnds() const;
+  static const VehicleDescription& checkEnds(const VehicleDescription& v);
   // Coordinates, wheelsets and rows from the lateral plane of the one layout.
   void buildFrom(const VehicleLayout& layout);
 
-  VehicleDescription vehicle_;
+  VehicleLayout layout_;
   std::vector<LateralCoordinate> coordinates_;
   std::vector<LateralRows> rows_;
   std::vector<int> wheelsets_;

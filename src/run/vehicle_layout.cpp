@@ -45,13 +45,36 @@ void addScaled(std::vector<double>& row, const std::vector<double>& other, doubl
 
 }  // namespace
 
-VehicleLayout::VehicleLayout(VehicleDescription vehicle, bool semi_active, Plane plane)
-    : vehicle_(std::move(vehicle)), semi_active_(semi_active), plane_(plane) {
+VehicleLayout::VehicleLayout(VehicleDescription vehicle, bool semi_active, Plane plane,
+                             WeightTerms weight)
+    : vehicle_(std::move(vehicle)), semi_active_(semi_active), plane_(plane), weight_(weight) {
   for (size_t b = 0; b < vehicle_.bodies.size(); ++b)
     if (vehicle_.bodies[b].role == BodyRole::kWheelset) wheelsets_.push_back(static_cast<int>(b));
+  wheel_loads_.assign(vehicle_.bodies.size(), {});
   if (hasVerticalMotion(plane_)) checkVertical();
   buildCoordinates();
   if (hasLateralMotion(plane_)) checkLateral();
+  // Statics where something needs it: the contact's loads, roll in the run, pitch terms asked.
+  const bool roll_terms = weight_ != WeightTerms::kNone && hasLateralMotion(plane_);
+  const bool pitch_terms = weight_ == WeightTerms::kAll && hasVerticalMotion(plane_);
+  const bool loads_needed =
+      hasLateralMotion(plane_) &&
+      std::any_of(wheelsets_.begin(), wheelsets_.end(),
+                  [this](int w) { return !(vehicle_.bodies[w].contact.wheel_load_N > 0.0); });
+  if (roll_terms || pitch_terms || loads_needed) {
+    StaticLoads loads = calcStaticLoads(vehicle_);
+    wheel_loads_ = std::move(loads.wheels);
+    if (roll_terms || pitch_terms) weight_forces_ = std::move(loads.forces);
+  }
+  // The contact's coefficients now, so that a Hertz ellipse off Kalker's table is a model error
+  // with its place.
+  if (hasLateralMotion(plane_))
+    for (int w : wheelsets_) try {
+        calcContact(w);
+      } catch (const std::invalid_argument& e) {
+        const Body& body = vehicle_.bodies[w];
+        fail(vehicle_, body.source_line, linkTag(body) + "its contact: " + e.what());
+      }
   buildMotions();
   buildEnds();
   damper_of_element_.assign(vehicle_.elements.size(), -1);
@@ -128,13 +151,6 @@ void VehicleLayout::checkLateral() const {
     if (body.welded_to < 0 && (!(body.mass_kg > 0.0) || !(body.yaw_inertia_kg_m2 > 0.0)))
       fail(v, body.source_line,
            linkTag(body) + "a wheelset of the lateral model needs <inertial> with its mass and izz");
-    // The contact's coefficients now, so that a Hertz ellipse off Kalker's table is a model error
-    // with its place.
-    try {
-      calcContactCoefficients(body.contact, getWheelLoad(w));
-    } catch (const std::invalid_argument& e) {
-      fail(v, body.source_line, linkTag(body) + "its contact: " + e.what());
-    }
   }
   for (const SemiActiveDamper& d : v.semi_active_dampers)
     if (semi_active_ && v.elements[d.element].half_spacing_m > 0.0)
@@ -306,8 +322,11 @@ std::vector<int> VehicleLayout::getControlledElements() const {
   return elements;
 }
 
-double VehicleLayout::getWheelLoad(int wheelset) const {
-  return vehicle_.calcStaticWheelLoad(wheelset);
+WheelLoads VehicleLayout::getWheelLoads(int wheelset) const { return wheel_loads_[wheelset]; }
+
+ContactCoefficients VehicleLayout::calcContact(int wheelset) const {
+  const WheelLoads& q = wheel_loads_[wheelset];
+  return calcContactCoefficients(vehicle_.bodies[wheelset].contact, q.left_N, q.right_N);
 }
 
 void VehicleLayout::buildChannels() {

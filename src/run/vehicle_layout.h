@@ -19,7 +19,9 @@
 #include <vector>
 
 #include "model/vehicle_description.h"
+#include "model/wheel_rail_contact.h"
 #include "run/plane.h"
+#include "run/static_loads.h"
 
 namespace railsim {
 
@@ -137,12 +139,16 @@ class VehicleLayout {
   // planes of motion. Throws ModelError "FILE:LINE: ...: what" for a vehicle the planes cannot
   // take (see checkVertical/checkLateral in the source: ground links and welds only in the
   // lateral plane, wheelsets in contact for the lateral one, a semi-active damper on one side).
+  // `weight`: the weight terms the engines include (static_loads.h); the vehicle's statics are
+  // solved for the lateral plane (its wheel loads) and for the weight terms, and a vehicle that
+  // statics cannot hold is a ModelError then.
   explicit VehicleLayout(VehicleDescription vehicle, bool semi_active = false,
-                         Plane plane = Plane::kVertical);
+                         Plane plane = Plane::kVertical, WeightTerms weight = WeightTerms::kRoll);
 
   const VehicleDescription& getVehicle() const { return vehicle_; }
   bool isSemiActive() const { return semi_active_; }
   Plane getPlane() const { return plane_; }
+  WeightTerms getWeightTerms() const { return weight_; }
   int getNumCoordinates() const { return getNumConstrained() + getNumFree(); }
 
   const std::vector<Coordinate>& getConstrainedCoordinates() const { return constrained_; }
@@ -158,11 +164,16 @@ class VehicleLayout {
   // The point `offset` from body's centre of mass, with its Jacobian (and mode shapes).
   BodyPoint makePoint(int body, const Vec3& offset) const;
 
-  // The wheelsets (body indices) in file order; in the lateral plane all in contact. A wheel's
-  // static load: the contact's given one, else the weight of every body that is not ground shared
-  // by all the wheels.
+  // The wheelsets (body indices) in file order; in the lateral plane all in contact. A wheelset's
+  // static wheel loads from the vehicle's statics (static_loads.h; zero where statics was not
+  // needed: the vertical plane without pitch weight terms); the contact's coefficients take the
+  // file's wheel_load instead where it gives one.
   const std::vector<int>& getWheelsets() const { return wheelsets_; }
-  double getWheelLoad(int wheelset) const;
+  WheelLoads getWheelLoads(int wheelset) const;
+  // The contact's coefficients of wheelset `wheelset` (a body index) at its static loads.
+  ContactCoefficients calcContact(int wheelset) const;
+  // The weight's forces whose levers give the weight terms (empty with WeightTerms::kNone).
+  const std::vector<WeightForce>& getWeightForces() const { return weight_forces_; }
 
   // Every element's linear components, element by element (see LinearComponent), and the
   // internal states they hold, in that order.
@@ -203,6 +214,9 @@ class VehicleLayout {
   VehicleDescription vehicle_;
   bool semi_active_;
   Plane plane_;
+  WeightTerms weight_;
+  std::vector<WheelLoads> wheel_loads_;  // per body, when statics was solved
+  std::vector<WeightForce> weight_forces_;
   std::vector<Coordinate> constrained_, free_;
   std::vector<int> wheelsets_;
   std::vector<BodyMotion> motions_;

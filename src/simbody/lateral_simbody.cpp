@@ -185,7 +185,9 @@ class WheelRailContactImpl : public SimTK::Force::Custom::Implementation {
         -2 * c_.f11_N * l0 *
             (l0 * yaw_rate / v + contact_.conicity * y / contact_.rolling_radius_m) +
         2 * c_.f23_N_m * lateral_creep - 2 * c_.f33_N_m2 * yaw_rate / v;
-    wheelset_.applyForceToBodyPoint(s, Vec3(0), Vec3(0, force, 0), body_forces);
+    // At rail level, r0 below the centre (the creepages are the centre's).
+    wheelset_.applyForceToBodyPoint(s, Vec3(0, 0, -contact_.rolling_radius_m),
+                                    Vec3(0, force, 0), body_forces);
     wheelset_.applyBodyTorque(s, Vec3(0, 0, moment), body_forces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
@@ -208,6 +210,7 @@ class LateralSystem {
       : layout_(layout), track_(track), matter_(system_), forces_(system_) {
     buildBodies();
     buildElements();
+    buildWeight();
     buildContacts(speed_m_s);
     system_.realizeTopology();
   }
@@ -409,13 +412,21 @@ class LateralSystem {
     }
   }
 
+  // The weight's forces, constant and vertical at their stations: in balance at q = 0, their
+  // levers turn with the bodies (the weight terms of run/static_loads.h).
+  void buildWeight() {
+    for (const WeightForce& f : layout_.getLayout().getWeightForces())
+      SimTK::Force::ConstantForce(forces_, bodies_[f.body], toSimTK(f.offset_from_com_m),
+                                  Vec3(0, 0, f.force_N));
+  }
+
   void buildContacts(double speed_m_s) {
     const VehicleDescription& v = layout_.getVehicle();
     const std::vector<int>& wheelsets = layout_.getWheelsets();
     for (size_t i = 0; i < wheelsets.size(); ++i) {
       const int w = wheelsets[i];
       const WheelRailContact& contact = v.bodies[w].contact;
-      const ContactCoefficients c = calcContactCoefficients(contact, layout_.getWheelLoad(w));
+      const ContactCoefficients c = layout_.getLayout().calcContact(w);
       SimTK::Force::Custom(
           forces_, new WheelRailContactImpl(bodies_[w], getReference(w, {0, 0, 0}), contact, c,
                                             speed_m_s, track_, static_cast<int>(i)));

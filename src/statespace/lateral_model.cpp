@@ -5,7 +5,7 @@
 namespace railsim {
 
 LateralStateSpaceModel::LateralStateSpaceModel(const LateralLayout& layout)
-    : layout_(layout), model_(VehicleLayout(layout.getVehicle(), false, Plane::kLateral)) {}
+    : layout_(layout), model_(layout.getLayout()) {}
 
 Eigen::MatrixXd LateralStateSpaceModel::calcB() const {
   // The linear model's inputs are {x_C'; x_C; y_a} with x_C the cross-level of the wheelsets

@@ -30,6 +30,7 @@ Eigen::MatrixXd getBlock(const Eigen::MatrixXd& m, Eigen::Index row, Eigen::Inde
 LinearModel::LinearModel(const VehicleLayout& layout) : layout_(layout) {
   assembleInertia();
   assembleComponents();
+  assembleWeight();
   assembleContact();
   const int n_c = layout_.getNumConstrained(), n_f = getNumFree();
   if (!getBlock(mass_, n_c, 0, n_f, n_c).isZero(0.0))
@@ -91,6 +92,19 @@ void LinearModel::assembleComponents() {
   }
 }
 
+void LinearModel::assembleWeight() {
+  // K += f Z (roll^T roll [+ pitch^T pitch]) per weight force (run/static_loads.h), Z its height.
+  const VehicleDescription& v = layout_.getVehicle();
+  const bool pitch = layout_.getWeightTerms() == WeightTerms::kAll;
+  for (const WeightForce& f : layout_.getWeightForces()) {
+    const BodyMotion& m = layout_.getMotion(f.body);
+    const double lever = f.force_N * (v.bodies[f.body].com_position_m[2] + f.offset_from_com_m[2]);
+    const Eigen::RowVectorXd roll = toRow(m.roll), nose = toRow(m.pitch);
+    stiffness_ += lever * outer(roll, roll);
+    if (pitch) stiffness_ += lever * outer(nose, nose);
+  }
+}
+
 void LinearModel::assembleContact() {
   const VehicleDescription& v = layout_.getVehicle();
   const int n = layout_.getNumCoordinates();
@@ -103,21 +117,26 @@ void LinearModel::assembleContact() {
   q_a_ = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(layout_.getWheelsets().size()));
   for (int w : layout_.getWheelsets()) {
     const WheelRailContact& contact = v.bodies[w].contact;
-    const ContactCoefficients c = calcContactCoefficients(contact, layout_.getWheelLoad(w));
+    const ContactCoefficients c = layout_.calcContact(w);
     contacts_.push_back(c);
+    // The creepages from the wheelset's centre (y, yaw); the lateral force acts at rail level,
+    // r0 below it (on a wheelset welded to a rolling frame, a lever in roll).
     const Eigen::RowVectorXd y = toRow(layout_.getMotion(w).y);
     const Eigen::RowVectorXd yaw = toRow(layout_.getMotion(w).yaw);
+    const Eigen::RowVectorXd at_rail =
+        toRow(layout_.makePoint(w, {0.0, 0.0, -contact.rolling_radius_m}).jacobian[1]);
     const double l0 = contact.contact_half_distance_m;
     const double rolling = 2 * c.f11_N * l0 * contact.conicity / contact.rolling_radius_m;
-    contact_damping_ += 2 * c.f22_N * outer(y, y) + 2 * c.f23_N_m * (outer(y, yaw) - outer(yaw, y)) +
+    contact_damping_ += 2 * c.f22_N * outer(at_rail, y) +
+                        2 * c.f23_N_m * (outer(at_rail, yaw) - outer(yaw, y)) +
                         2 * (c.f11_N * l0 * l0 + c.f33_N_m2) * outer(yaw, yaw);
-    contact_stiffness_ += -2 * c.f22_N * outer(y, yaw) +
-                          c.gravitational_stiffness_N_m * outer(y, y) + rolling * outer(yaw, y) +
-                          2 * c.f23_N_m * outer(yaw, yaw);
+    contact_stiffness_ += -2 * c.f22_N * outer(at_rail, yaw) +
+                          c.gravitational_stiffness_N_m * outer(at_rail, y) +
+                          rolling * outer(yaw, y) + 2 * c.f23_N_m * outer(yaw, yaw);
     // The alignment y_a acts where y_w does in the gravitational and rolling-radius terms
     // (lateral_model.h).
     q_a_.col(static_cast<Eigen::Index>(contacts_.size()) - 1) =
-        (c.gravitational_stiffness_N_m * y + rolling * yaw).transpose();
+        (c.gravitational_stiffness_N_m * at_rail + rolling * yaw).transpose();
   }
 }
 

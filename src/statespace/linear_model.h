@@ -1,7 +1,10 @@
 // The linear model of a vehicle in any of its planes (issue 20), assembled from a VehicleLayout:
 // its bodies' motions give M, its elements' linear components K and C, their internal states
-// (the air springs') Q_y, N1, N2, N3, and in the lateral plane the wheelsets' contact C_c / V
-// and K_c (Wickens' linear wheelset, as statespace/lateral_model.h states it):
+// (the air springs') Q_y, N1, N2, N3, the weight forces (run/static_loads.h) their levers'
+// stiffness K += f Z roll^T roll (and pitch^T pitch with WeightTerms::kAll), and in the lateral
+// plane the wheelsets' contact C_c / V and K_c (Wickens' linear wheelset, as
+// statespace/lateral_model.h states it, each wheelset at its wheels' static loads, the lateral
+// force at rail level r0 below the wheelset's centre):
 //
 //   M x'' + (C + C_c / V) x' + (K + K_c) x = Q_y y + Q_u u_F + Q_a y_a
 //   N1 y' + N2 x + N3 y = 0
@@ -58,6 +61,7 @@ class LinearModel {
  private:
   void assembleInertia();
   void assembleComponents();
+  void assembleWeight();
   void assembleContact();
   Eigen::MatrixXd solveMass(const Eigen::MatrixXd& free_rows) const;
   // C + C_c / V and K + K_c over the whole x (the suspension's alone without contact).

@@ -100,6 +100,23 @@ TEST_F(CliStabilityTest, SpectraPrintTheLateralLevels) {
   EXPECT_EQ(run("spectra --plane sideways").status, 2);
 }
 
+// The weight's roll terms lower the carbody's sway (docs/validation.md: 0.517 to 0.477 Hz at
+// low speed), on both engines alike, and leave the bogies' critical speed where it was.
+TEST_F(CliStabilityTest, TheWeightTermsLowerTheSwayNotTheCriticalSpeed) {
+  const std::string speeds = " --speeds 100:300:3";
+  const test::RunResult with = run("stability " + model_ + speeds);
+  const test::RunResult without = run("stability " + model_ + speeds + " --weight-terms none");
+  const test::RunResult simbody = run("stability " + model_ + speeds + " --engine simbody");
+  for (const test::RunResult* r : {&with, &without, &simbody}) ASSERT_EQ(r->status, 0) << r->err;
+  EXPECT_NE(with.out.find("weight terms: roll"), std::string::npos) << with.out;
+  const double sway = findNumber(with.out, "         100.0"),
+               sway_without = findNumber(without.out, "         100.0");
+  EXPECT_NEAR(sway, 0.477, 0.0005) << with.out;
+  EXPECT_NEAR(sway_without, 0.517, 0.0005) << without.out;
+  EXPECT_EQ(findNumber(simbody.out, "         100.0"), sway) << simbody.out;
+  EXPECT_EQ(findNumber(with.out, "critical speed: "), findNumber(without.out, "critical speed: "));
+}
+
 // simulate --plane lateral: the lateral channels in the CSV, the same track from the same seed on
 // both engines; a vertical-only file and a controller refused.
 TEST_F(CliStabilityTest, SimulateRecordsTheLateralChannels) {
@@ -168,6 +185,10 @@ TEST_F(CliStabilityTest, BadInputIsOneLineAndWritesNothing) {
       {"stability " + test::sourcePath("models/config1.urdf") + " --plane 3d",
        "config1.urdf:8: <link name=\"wheelset_11\">: a wheelset of the lateral model needs its "
        "contact"},
+      {"stability " + model_ + " --weight-terms pitch",
+       "--weight-terms: weight terms \"pitch\": expected none, roll or all"},
+      {"simulate " + test::sourcePath("models/config1.urdf") + " --weight-terms none",
+       "--weight-terms: the vertical plane's engines are the thesis's model"},
   };
   for (const auto& c : cases) {
     const test::RunResult r = run(c.arguments + " --csv " + csv.string());

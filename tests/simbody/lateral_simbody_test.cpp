@@ -52,8 +52,29 @@ TEST(LateralSimbodyTest, ClosedFormVehiclesAgreeOnBothEngines) {
 }
 
 TEST(LateralSimbodyTest, ManchesterVehicleAgreesOnBothEngines) {
-  const LateralLayout layout(loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf")));
-  for (double v : {10.0, 50.0, 100.0}) expectSameEigenvalues(layout, v);
+  const VehicleDescription vehicle =
+      loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf"));
+  for (WeightTerms terms : {WeightTerms::kRoll, WeightTerms::kNone}) {
+    SCOPED_TRACE(getWeightTermsName(terms));
+    const LateralLayout layout(vehicle, terms);
+    for (double v : {10.0, 50.0, 100.0}) expectSameEigenvalues(layout, v);
+  }
+}
+
+// The weight's roll terms on Simbody come from constant vertical forces whose levers turn with
+// the bodies (no term is written by hand): a body on two pairs h below its centre of mass rolls
+// at w^2 = (2k s^2 - W h)/I_x on both engines.
+TEST(LateralSimbodyTest, TheWeightsRollTermMeetsTheClosedFormOnBothEngines) {
+  const test::BodyOnTwoPairs p;
+  const LateralLayout layout(test::makeBodyOnTwoPairs(p));
+  expectSameEigenvalues(layout, 20.0);
+  const double w2 = (2 * p.stiffness_N_per_m * p.half_spacing_m * p.half_spacing_m -
+                     p.mass_kg * kGravity_m_s2 * p.drop_m) /
+                    p.roll_inertia_kg_m2;
+  double nearest = INFINITY;
+  for (const auto& e : calcEigenvalues(LateralSimbodyEngine(layout).calcStateMatrix(20.0)))
+    nearest = std::min(nearest, std::abs(e - std::complex<double>(0.0, std::sqrt(w2))));
+  EXPECT_LT(nearest / std::sqrt(w2), 1e-6);
 }
 
 // The Manchester vehicle on Nishimura air springs (configuration 2's, spread 1 m across the

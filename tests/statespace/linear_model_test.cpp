@@ -89,10 +89,11 @@ TEST(LinearModelTest, ASemiActiveDamperWithoutASpringKeepsItsInput) {
 
 // A vehicle symmetric about its centre plane: the 3d model's eigenvalues are the vertical
 // plane's and the lateral plane's together, and its inputs do not cross planes.
-void expectPlanesDecouple(const VehicleDescription& vehicle, const std::string& what) {
-  const LinearModel vertical{VehicleLayout(vehicle, false, Plane::kVertical)};
-  const LinearModel lateral{VehicleLayout(vehicle, false, Plane::kLateral)};
-  const LinearModel both{VehicleLayout(vehicle, false, Plane::k3d)};
+void expectPlanesDecouple(const VehicleDescription& vehicle, const std::string& what,
+                          WeightTerms terms = WeightTerms::kRoll) {
+  const LinearModel vertical{VehicleLayout(vehicle, false, Plane::kVertical, terms)};
+  const LinearModel lateral{VehicleLayout(vehicle, false, Plane::kLateral, terms)};
+  const LinearModel both{VehicleLayout(vehicle, false, Plane::k3d, terms)};
   ASSERT_EQ(both.getNumStates(), vertical.getNumStates() + lateral.getNumStates()) << what;
   for (double v : {10.0, 50.0, 100.0}) {
     std::vector<std::complex<double>> expected = calcEigenvalues(vertical.calcA(v));
@@ -120,7 +121,11 @@ void expectPlanesDecouple(const VehicleDescription& vehicle, const std::string& 
 }
 
 TEST(LinearModelTest, SymmetricVehicleDecouplesIntoThePlanes) {
-  expectPlanesDecouple(loadModel("manchester_benchmark_1.urdf"), "Manchester");
+  // With the weight's terms in roll (the default), in roll and pitch, and without.
+  for (WeightTerms terms : {WeightTerms::kRoll, WeightTerms::kAll, WeightTerms::kNone})
+    expectPlanesDecouple(loadModel("manchester_benchmark_1.urdf"),
+                         std::string("Manchester, weight terms ") + getWeightTermsName(terms),
+                         terms);
   const std::string air = test::makeManchesterOnAirSpringsText();
   ASSERT_FALSE(air.empty());
   expectPlanesDecouple(loadVehicleFromString(air, "air.urdf"), "Manchester on air springs");
@@ -177,6 +182,71 @@ TEST(LinearModelTest, UnequalSidesCoupleBounceAndRollAsTheClosedFormSays) {
   }
 }
 
+// The nearest eigenvalue of `a` to i w, relative to w.
+double calcDistanceToFrequency(const Eigen::MatrixXd& a, double w2) {
+  const std::complex<double> expected(0.0, std::sqrt(w2));
+  double nearest = INFINITY;
+  for (const auto& e : calcEigenvalues(a)) nearest = std::min(nearest, std::abs(e - expected));
+  return nearest / std::abs(expected);
+}
+
+// The weight terms' closed forms (issue 20, item 4) on a body (m, I_x, I_y) over two wheelsets
+// at x = +-a through a vertical pair each (k, +-s), the pairs' ends h below its centre of mass:
+// bounce w^2 = 2k/m; roll (2k s^2 - W h)/I_x with the weight's roll terms, 2k s^2/I_x without;
+// pitch (2k a^2 - W h)/I_y with "all", 2k a^2/I_y otherwise. In the lateral plane and in 3d.
+TEST(LinearModelTest, TheWeightTermsMeetTheClosedForms) {
+  const test::BodyOnTwoPairs p;
+  const VehicleDescription v = test::makeBodyOnTwoPairs(p);
+  const double k = p.stiffness_N_per_m, s = p.half_spacing_m, a = p.half_base_m;
+  const double wh = p.mass_kg * kGravity_m_s2 * p.drop_m;
+  for (WeightTerms terms : {WeightTerms::kNone, WeightTerms::kRoll, WeightTerms::kAll}) {
+    const double roll = (2 * k * s * s - (terms == WeightTerms::kNone ? 0.0 : wh)) /
+                        p.roll_inertia_kg_m2;
+    const double pitch = (2 * k * a * a - (terms == WeightTerms::kAll ? wh : 0.0)) /
+                         p.pitch_inertia_kg_m2;
+    const std::string what = getWeightTermsName(terms);
+    const LinearModel lateral{VehicleLayout(v, false, Plane::kLateral, terms)};
+    EXPECT_LT(calcDistanceToFrequency(lateral.calcA(20.0), roll), 1e-9) << what;
+    const LinearModel both{VehicleLayout(v, false, Plane::k3d, terms)};
+    const Eigen::MatrixXd a3 = both.calcA(20.0);
+    EXPECT_LT(calcDistanceToFrequency(a3, roll), 1e-9) << what;
+    EXPECT_LT(calcDistanceToFrequency(a3, pitch), 1e-9) << what;
+    EXPECT_LT(calcDistanceToFrequency(a3, 2 * k / p.mass_kg), 1e-9) << what;
+  }
+  // The thesis's files have every point at one height: no weight term at all in the vertical
+  // plane, even with "all".
+  for (const char* file : {"config1.urdf", "config2.urdf"}) {
+    const VehicleDescription thesis = loadModel(file);
+    EXPECT_EQ(calcRelativeDifference(
+                  LinearModel(VehicleLayout(thesis, false, Plane::kVertical, WeightTerms::kAll))
+                      .calcA(1.0),
+                  LinearModel(VehicleLayout(thesis, false, Plane::kVertical)).calcA(1.0)),
+              0.0)
+        << file;
+  }
+}
+
+// The creep forces act at rail level, r0 below the wheelset's centre: on the rigid bogie (its
+// wheelsets welded to the frame, all centres at one height) the frame's roll takes r0 times the
+// lateral force's row, and its yaw and lateral rows are the centre's.
+TEST(LinearModelTest, TheCreepForcesActAtRailLevel) {
+  const test::WheelsetData w;
+  const LinearModel model{VehicleLayout(test::makeRigidBogie(w, 1.25), false, Plane::kLateral)};
+  const VehicleLayout& layout = model.getLayout();
+  int y = -1, roll = -1;
+  for (int c = 0; c < layout.getNumFree(); ++c) {
+    if (layout.getFreeCoordinates()[c].name == "frame.y") y = layout.getNumConstrained() + c;
+    if (layout.getFreeCoordinates()[c].name == "frame.roll") roll = layout.getNumConstrained() + c;
+  }
+  ASSERT_GE(y, 0);
+  ASSERT_GE(roll, 0);
+  for (const Eigen::MatrixXd* m : {&model.getContactDamping(), &model.getContactStiffness()}) {
+    ASSERT_GT(m->row(y).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_LT((m->row(roll) - w.r0_m * m->row(y)).cwiseAbs().maxCoeff(),
+              1e-12 * m->row(y).cwiseAbs().maxCoeff());
+  }
+}
+
 // A pair across the track (half_spacing) is its two sides: primary_11 of the Manchester vehicle
 // written as a left and a right element with half its values each gives the same eigenvalues in
 // every plane; the lateral plane takes the two sides as mirror images, but not a third one.
@@ -228,17 +298,18 @@ TEST(LinearModelTest, RefusesWhatThePlanesCannotTake) {
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("needs its contact"), std::string::npos) << e.what();
   }
-  // One side of a pair alone is not symmetric: refused in the lateral plane, taken in 3d.
+  // One side of a pair alone is not symmetric: refused in the lateral plane, taken in 3d (at
+  // y = 0.5 m, inside the wheels' 0.75 m, so that the right wheel keeps a load).
   std::string text = test::readManchesterText();
   const std::string from = "half_spacing=\"1.0\">\n    <rail:upper link=\"bogie_1\" xyz=\"-1.28 0 ";
   const size_t at = text.find(from);
   ASSERT_NE(at, std::string::npos);
   text.replace(at, from.size(),
-               "half_spacing=\"0\">\n    <rail:upper link=\"bogie_1\" xyz=\"-1.28 1.0 ");
+               "half_spacing=\"0\">\n    <rail:upper link=\"bogie_1\" xyz=\"-1.28 0.5 ");
   const std::string lower = "<rail:lower link=\"wheelset_11\" xyz=\"0 0 ";
   const size_t lower_at = text.find(lower, at);
   ASSERT_NE(lower_at, std::string::npos);
-  text.replace(lower_at, lower.size(), "<rail:lower link=\"wheelset_11\" xyz=\"0 1.0 ");
+  text.replace(lower_at, lower.size(), "<rail:lower link=\"wheelset_11\" xyz=\"0 0.5 ");
   const VehicleDescription one_sided = loadVehicleFromString(text, "one_sided.urdf");
   try {
     VehicleLayout layout(one_sided, false, Plane::kLateral);
