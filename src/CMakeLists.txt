@@ -8,6 +8,8 @@ add_library(railsim_core STATIC
   model/model_loader.cpp
   model/lateral_attributes.cpp
   model/wheel_rail_contact.cpp
+  model/element_laws.cpp
+  model/bump_stop.cpp
   model/semi_active_damper.cpp
   track/track_profile.cpp
   track/track_spectrum.cpp

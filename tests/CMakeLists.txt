@@ -8,6 +8,7 @@ add_executable(railsim_tests
   model/semi_active_damper_test.cpp
   model/semi_active_damper_loader_test.cpp
   model/comfort_point_loader_test.cpp
+  model/bump_stop_test.cpp
   statespace/state_space_model_test.cpp
   statespace/lateral_model_test.cpp
   statespace/linear_model_test.cpp
@@ -16,6 +17,7 @@ add_executable(railsim_tests
   cli/cli_control_test.cpp
   simbody/simbody_vehicle_test.cpp
   simbody/lateral_simbody_test.cpp
+  simbody/element_law_test.cpp
   track/track_profile_test.cpp
   track/track_spectrum_test.cpp
   track/lateral_spectrum_test.cpp
@@ -49,6 +51,7 @@ add_executable(railsim_tests
   cli/cli_report_test.cpp
   cli/cli_sweep_test.cpp
   cli/cli_stability_test.cpp
+  cli/cli_bump_stop_test.cpp
 )
 target_link_libraries(railsim_tests PRIVATE railsim_core railsim_simbody railsim_engines railsim_study
                       railsim_report GTest::gtest_main ${CMAKE_DL_LIBS})

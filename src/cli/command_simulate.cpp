@@ -165,9 +165,9 @@ int simulateLateral(const Arguments& args, EngineKind engine, const SimulationOp
 }  // namespace
 
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out) {
-  std::set<std::string> known = {"--engine", "--duration", "--dt",       "--accuracy", "--modes",
-                                 "--csv",    "--substeps", "--max-wall", "--mat",      "--plane",
-                                 "--weight-terms"};
+  std::set<std::string> known = {"--engine", "--duration", "--dt",          "--accuracy",
+                                 "--modes",  "--csv",      "--substeps",    "--max-wall",
+                                 "--mat",    "--plane",    "--weight-terms"};
   known.insert(std::begin(kNamedTrackOptions), std::end(kNamedTrackOptions));
   known.insert(std::begin(kRunTrackOptions), std::end(kRunTrackOptions));
   known.insert(std::begin(kControlOptions), std::end(kControlOptions));
@@ -190,8 +190,9 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   if (plane != "vertical")
     throw UsageError("--plane: expected vertical or lateral, got \"" + plane + "\"");
   if (args.has("--weight-terms"))
-    throw UsageError("--weight-terms: the vertical plane's engines are the thesis's model, "
-                     "without them (an option of --plane lateral)");
+    throw UsageError(
+        "--weight-terms: the vertical plane's engines are the thesis's model, "
+        "without them (an option of --plane lateral)");
   LoadOptions load;
   load.bending_modes = args.getInt("--modes", 0, 1, 10);
   const std::string& path = args.positional()[0];

@@ -1,6 +1,6 @@
-// railsim stability MODEL [--plane lateral|3d] [--engine E] [--speeds V1:V2:N] [--csv FILE]
-// [--mat FILE] [--weight-terms none|roll|all]: the lateral plane's (or the coupled 3d vehicle's) eigenvalues against speed and
-// the linear critical speed (issues 13, 20).
+// railsim stability MODEL [--plane lateral|3d] [--engine E] [--speeds V1:V2:N]
+// [--csv FILE] [--mat FILE] [--weight-terms none|roll|all]: the lateral plane's (or the coupled 3d
+// vehicle's) eigenvalues against speed and the linear critical speed (issues 13, 20).
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -74,7 +74,8 @@ std::string formatCsv(const std::vector<LocusPoint>& locus) {
 void writeContacts(std::ostream& out, const LinearModel& model) {
   const VehicleLayout& layout = model.getLayout();
   out << "contact per wheel     load L/R [kN]    a x b [mm]   f11 [MN]   f22 [MN] f23 [kN m]"
-         " f33 [kN m^2]  k_grav [kN/m] (per wheelset; f the mean of its two wheels)\n";
+         " f33 [kN m^2]  k_grav [kN/m]\n(per wheelset; f the mean of its two wheels, a x b the "
+         "left one's)\n";
   for (size_t i = 0; i < layout.getWheelsets().size(); ++i) {
     const int w = layout.getWheelsets()[i];
     const ContactCoefficients& c = model.getContacts()[i];
@@ -100,7 +101,8 @@ void writeContacts(std::ostream& out, const LinearModel& model) {
 }  // namespace
 
 int runStabilityCommand(const std::vector<std::string>& words, std::ostream& out) {
-  const Arguments args(words, {"--engine", "--speeds", "--csv", "--mat", "--plane", "--weight-terms"});
+  const Arguments args(words,
+                       {"--engine", "--speeds", "--csv", "--mat", "--plane", "--weight-terms"});
   const TableOutput output(args);
   if (args.positional().size() != 1) throw UsageError("stability expects one MODEL file");
   const EngineKind kind = getEngine(args);

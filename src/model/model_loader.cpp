@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/element_law.h"
 #include "model/free_free_beam.h"
 #include "model/lateral_attributes.h"
 #include "model/xml_reader.h"
@@ -114,6 +115,8 @@ class Loader {
     requireInertialForFreeBodies();
     for (const char* kind : {"spring_damper", "nishimura_air_spring"})
       for (const XMLElement* element : rail_elements_[kind]) readElement(*element);
+    for (const ElementLawType& type : getElementLawTypes())
+      for (const XMLElement* element : rail_elements_[type.tag]) readElement(*element, &type);
     for (const XMLElement* flexible : rail_elements_["flexible_body"]) readFlexibleBody(*flexible);
     for (const XMLElement* curve : rail_elements_["damper_curve"]) readDamperCurve(*curve);
     for (const XMLElement* damper : rail_elements_["semi_active_damper"])
@@ -134,9 +137,13 @@ class Loader {
 
   // Checks the URDF elements and files the extension elements by kind, in document order.
   void sortChildren(const XMLElement& robot) {
-    static const std::set<std::string> kRailKinds = {
-        "wheelset",     "flexible_body",      "spring_damper", "nishimura_air_spring",
-        "damper_curve", "semi_active_damper", "comfort_point", "ground"};
+    static const std::set<std::string> kRailKinds = [] {
+      std::set<std::string> kinds = {
+          "wheelset",     "flexible_body",      "spring_damper", "nishimura_air_spring",
+          "damper_curve", "semi_active_damper", "comfort_point", "ground"};
+      for (const ElementLawType& type : getElementLawTypes()) kinds.insert(type.tag);
+      return kinds;
+    }();
     static const std::set<std::string> kUrdfIgnored = {"material", "transmission", "gazebo"};
     for (const XMLElement* child = robot.FirstChildElement(); child;
          child = child->NextSiblingElement()) {
@@ -344,12 +351,25 @@ class Loader {
     return -1;
   }
 
-  void readElement(const XMLElement& element) {
+  // An element of a built-in kind, or of the registered law `type` (element_law.h).
+  void readElement(const XMLElement& element, const ElementLawType* type = nullptr) {
     const std::string kind = std::string(element.Name()).substr(rail_prefix_.size());
     SuspensionElement e;
     e.name = xml_.requireString(element, "name");
     e.source_line = element.GetLineNum();
     requireNewName(element, description_.elements, e.name, "element");
+    if (type != nullptr) {
+      std::vector<std::string> allowed = type->attributes;
+      allowed.push_back("name");
+      xml_.rejectUnknownAttributes(element, allowed);
+      e.kind = ElementKind::kNonlinear;
+      e.law = type->read(xml_, element);
+      if (e.law->calcForce(0.0, 0.0) != 0.0)
+        xml_.fail(element, std::string("a ") + e.law->getKindName() +
+                               " must carry nothing at rest (the loaded equilibrium)");
+      readEnds(element, e);
+      return;
+    }
     std::vector<std::string> lateral = getLateralAttributeNames();
     const bool has_lateral = readLateralProperties(xml_, element, e);
     if (kind == "spring_damper") {
@@ -373,6 +393,11 @@ class Loader {
       // The damper carries the internal state's dynamics (c dy/dt = ...): it must be positive.
       e.damping_N_s_per_m = xml_.requirePositive(element, "damping");
     }
+    readEnds(element, e);
+  }
+
+  // The element's <rail:upper> and <rail:lower> (nothing else inside it); then it is filed.
+  void readEnds(const XMLElement& element, SuspensionElement& e) {
     for (const XMLElement* child = element.FirstChildElement(); child;
          child = child->NextSiblingElement()) {
       const std::string tag = child->Name();

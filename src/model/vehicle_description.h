@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -66,7 +67,10 @@ struct ElementEnd {
 enum class ElementKind {
   kSpringDamper,        // linear spring and damper in parallel
   kNishimuraAirSpring,  // thesis eq. 3.4.1-3.4.4
+  kNonlinear,           // a registered law (element_law.h: a bump stop), the Simbody engine's
 };
+
+class ElementLaw;
 
 // A suspension element acting vertically between two body points. Elongation is positive in
 // tension: dL = z_upper - z_lower; the force on the upper end is -k dL - c d(dL)/dt.
@@ -89,6 +93,8 @@ struct SuspensionElement {
   double longitudinal_stiffness_N_per_m = 0.0, longitudinal_damping_N_s_per_m = 0.0;
   double half_spacing_m = 0.0;
   double roll_stiffness_N_m_per_rad = 0.0;
+  // kNonlinear: its law (immutable, shared by copies of the description).
+  std::shared_ptr<const ElementLaw> law;
   int source_line = 0;
 };
 

@@ -114,6 +114,11 @@ KalkerCoefficients calcKalkerCoefficients(double a_over_b, double poisson_ratio)
   return {at(&KalkerRow::c11), at(&KalkerRow::c22), at(&KalkerRow::c23), at(&KalkerRow::c33)};
 }
 
+bool needsWheelLoad(const WheelRailContact& contact) {
+  return !(contact.wheel_load_N > 0.0) &&
+         (!(contact.f11_N > 0.0) || contact.gravitational_stiffness_N_m < 0.0);
+}
+
 ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, double wheel_load_N) {
   ContactCoefficients c;
   const double load = contact.wheel_load_N > 0.0 ? contact.wheel_load_N : wheel_load_N;
@@ -143,8 +148,7 @@ ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, dou
 
 ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, double left_load_N,
                                             double right_load_N) {
-  ContactCoefficients left = calcContactCoefficients(contact, left_load_N);
-  left.ellipse_right = left.ellipse;
+  const ContactCoefficients left = calcContactCoefficients(contact, left_load_N);
   if (contact.wheel_load_N > 0.0 || left_load_N == right_load_N) return left;
   const ContactCoefficients right = calcContactCoefficients(contact, right_load_N);
   ContactCoefficients c = left;
@@ -153,7 +157,6 @@ ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, dou
   c.f33_N_m2 = 0.5 * (left.f33_N_m2 + right.f33_N_m2);
   c.gravitational_stiffness_N_m =
       0.5 * (left.gravitational_stiffness_N_m + right.gravitational_stiffness_N_m);
-  c.ellipse_right = right.ellipse;
   return c;
 }
 

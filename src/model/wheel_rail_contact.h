@@ -46,9 +46,12 @@ KalkerCoefficients calcKalkerCoefficients(double a_over_b, double poisson_ratio)
 struct ContactCoefficients {
   double f11_N = 0.0, f22_N = 0.0, f23_N_m = 0.0, f33_N_m2 = 0.0;
   double gravitational_stiffness_N_m = 0.0;
-  ContactEllipse ellipse;        // from Kalker's route only
-  ContactEllipse ellipse_right;  // the right wheel's, where the two loads differ
+  ContactEllipse ellipse;  // from Kalker's route only (the left wheel's, loads unequal)
 };
+
+// Whether the coefficients need the static wheel load: no wheel_load given, and f11 ... or the
+// gravitational stiffness to come from it.
+bool needsWheelLoad(const WheelRailContact& contact);
 
 // `wheel_load_N` is used when the contact gives none (the static share of the vehicle's weight).
 ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, double wheel_load_N);
@@ -56,7 +59,7 @@ ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, dou
 // With the static loads of the left and the right wheel (used when the contact gives none): each
 // wheel's coefficients from its own ellipse, and their mean in f11 ... f33, so that the wheelset's
 // 2 f is f_left + f_right; the gravitational stiffness from the axle load left + right; `ellipse`
-// the left wheel's, `ellipse_right` the right's.
+// the left wheel's.
 ContactCoefficients calcContactCoefficients(const WheelRailContact& contact, double left_load_N,
                                             double right_load_N);
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "model/element_law.h"
+#include "model/model_error.h"
+
 namespace railsim {
 namespace {
 
@@ -23,6 +26,8 @@ std::vector<Part> getParts(const SuspensionElement& e) {
     case ElementKind::kNishimuraAirSpring:
       // The damper is in the internal state (c y' + k_L y = k_U (dL - y)), not in parallel.
       parts.push_back({Direction::kVertical, e.stiffness_N_per_m, 0.0, true});
+      break;
+    case ElementKind::kNonlinear:  // no linear part: the linear models refuse it by name
       break;
   }
   parts.push_back({Direction::kLateral, e.lateral_stiffness_N_per_m,
@@ -109,9 +114,29 @@ bool hasPassiveViscousPart(ElementKind kind) {
     case ElementKind::kSpringDamper:
       return true;
     case ElementKind::kNishimuraAirSpring:
+    case ElementKind::kNonlinear:
       return false;
   }
   return false;
+}
+
+bool isLinear(ElementKind kind) {
+  switch (kind) {
+    case ElementKind::kSpringDamper:
+    case ElementKind::kNishimuraAirSpring:
+      return true;
+    case ElementKind::kNonlinear:
+      return false;
+  }
+  return false;
+}
+
+void requireLinearElements(const VehicleDescription& v, const std::string& model) {
+  for (const SuspensionElement& e : v.elements)
+    if (!isLinear(e.kind))
+      throw ModelError(v.source_file + ":" + std::to_string(e.source_line) + ": element \"" +
+                       e.name + "\": a " + e.law->getKindName() + " is nonlinear, and " + model +
+                       " is linear (railsim simulate --engine simbody takes it)");
 }
 
 double calcStaticVerticalStiffness(const SuspensionElement& e) {
@@ -123,6 +148,8 @@ double calcStaticVerticalStiffness(const SuspensionElement& e) {
       return e.stiffness_N_per_m +
              (series > 0.0 ? e.upper_stiffness_N_per_m * e.lower_stiffness_N_per_m / series : 0.0);
     }
+    case ElementKind::kNonlinear:  // carries nothing at rest (element_law.h)
+      return 0.0;
   }
   return 0.0;
 }

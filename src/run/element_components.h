@@ -4,6 +4,7 @@
 // new kind that is not described is a compile error (-Werror=switch), never a silent air spring.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "model/vehicle_description.h"
@@ -30,6 +31,13 @@ std::vector<LinearComponent> calcLinearComponents(const VehicleLayout& layout, i
 // Whether the element's force has a viscous part of its own in parallel with its spring (a
 // spring-damper's c), as opposed to a damper in series inside an internal state (an air spring).
 bool hasPassiveViscousPart(ElementKind kind);
+
+// Whether the linear models take the kind (a registered law, element_law.h, is nonlinear).
+bool isLinear(ElementKind kind);
+// Throws ModelError "FILE:LINE: element "NAME": a bump stop is nonlinear, and `model` is
+// linear (railsim simulate --engine simbody takes it)" for the first element of a kind that is
+// not linear.
+void requireLinearElements(const VehicleDescription& vehicle, const std::string& model);
 
 // The element's vertical stiffness at rest (N/m, the pair's total): a spring-damper's k, a
 // Nishimura air spring's main spring with its upper and lower springs in series beside it,

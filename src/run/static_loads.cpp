@@ -7,6 +7,7 @@
 
 #include "model/model_error.h"
 #include "model/number_text.h"
+#include "model/wheel_rail_contact.h"
 #include "run/element_components.h"
 
 namespace railsim {
@@ -26,8 +27,7 @@ class Statics {
   explicit Statics(const VehicleDescription& v) : v_(v), first_(v.bodies.size(), -1) {
     int n = 0;
     for (size_t b = 0; b < v.bodies.size(); ++b)
-      if (v.bodies[b].welded_to < 0 && v.bodies[b].role == BodyRole::kFree)
-        first_[b] = n, n += 3;
+      if (v.bodies[b].welded_to < 0 && v.bodies[b].role == BodyRole::kFree) first_[b] = n, n += 3;
     stiffness_ = Eigen::MatrixXd::Zero(n, n);
     load_ = Eigen::VectorXd::Zero(n);
   }
@@ -40,6 +40,15 @@ class Statics {
     if (k < 0) return row;
     const Vec3& c = v_.bodies[host].com_position_m;
     row(k) = 1.0, row(k + 1) = p[0] - c[0], row(k + 2) = p[1] - c[1];
+    return row;
+  }
+  // The relative roll of two bodies' assemblies (an anti-roll bar's), zero where held.
+  Eigen::VectorXd calcRollRow(int upper, int lower) const {
+    Eigen::VectorXd row = Eigen::VectorXd::Zero(load_.size());
+    for (const auto& [body, sign] : {std::pair<int, double>{upper, 1.0}, {lower, -1.0}}) {
+      const int k = first_[findHost(v_, body)];
+      if (k >= 0) row(k + 2) += sign;
+    }
     return row;
   }
   void addSpring(const Eigen::VectorXd& row, double k) { stiffness_ += k * row * row.transpose(); }
@@ -55,11 +64,12 @@ class Statics {
     if (residual.cwiseAbs().maxCoeff(&worst) > 1e-9 * load_.cwiseAbs().maxCoeff()) {
       const auto it = std::find(first_.begin(), first_.end(), static_cast<int>(worst / 3) * 3);
       const Body& body = v_.bodies[it - first_.begin()];
+      const char* what[] = {"its weight", "its weight's pitch moment", "its weight's roll moment"};
       throw ModelError(v_.source_file + ":" + std::to_string(body.source_line) + ": <link name=\"" +
-                       body.name +
-                       "\">: no vertical element carries its weight (statics has no solution; "
-                       "the weight terms and the wheel loads need one, --weight-terms none and "
-                       "wheel_load on each <rail:wheelset> do without)");
+                       body.name + "\">: no vertical element carries " + what[worst % 3] +
+                       " (statics has no solution; the weight terms and the wheel loads need "
+                       "one, --weight-terms none and wheel_load on each <rail:wheelset> do "
+                       "without)");
     }
     return x;
   }
@@ -71,7 +81,9 @@ class Statics {
   Eigen::VectorXd load_;
 };
 
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3 add(const Vec3& a, const Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
 
 // An element side: its two ends' offsets (moved dy across the track) and its stiffness.
 struct Side {
@@ -133,11 +145,15 @@ StaticLoads calcStaticLoads(const VehicleDescription& v) {
       for (double side : {1.0, -1.0})
         statics.addSpring(statics.calcRow(b, at(b, wheelOffset(b, side))), wheel_stiffness);
   }
-  for (const SuspensionElement& e : v.elements)
+  for (const SuspensionElement& e : v.elements) {
     for (const Side& s : getSides(e))
       statics.addSpring(statics.calcRow(e.upper.body, at(e.upper.body, s.upper)) -
                             statics.calcRow(e.lower.body, at(e.lower.body, s.lower)),
                         s.stiffness);
+    // An anti-roll bar shares the roll moment; its couple has no lever (no weight term).
+    statics.addSpring(statics.calcRollRow(e.upper.body, e.lower.body),
+                      e.roll_stiffness_N_m_per_rad);
+  }
   const Eigen::VectorXd x = statics.solve();
 
   StaticLoads loads;
@@ -164,7 +180,7 @@ StaticLoads calcStaticLoads(const VehicleDescription& v) {
   for (int b = 0; b < n_bodies; ++b)
     if (v.bodies[b].role != BodyRole::kGround)
       addForce(b, {0.0, 0.0, 0.0}, -v.bodies[b].mass_kg * kGravity_m_s2);
-  for (const SuspensionElement& e : v.elements)
+  for (const SuspensionElement& e : v.elements) {
     for (const Side& s : getSides(e)) {
       const double force =
           -s.stiffness * (statics.calcRow(e.upper.body, at(e.upper.body, s.upper)) -
@@ -173,6 +189,15 @@ StaticLoads calcStaticLoads(const VehicleDescription& v) {
       addForce(e.upper.body, s.upper, force);
       addForce(e.lower.body, s.lower, -force);
     }
+    // An anti-roll bar's couple on a held wheelset is the rails' to take too.
+    const double couple =
+        -e.roll_stiffness_N_m_per_rad * statics.calcRollRow(e.upper.body, e.lower.body).dot(x);
+    for (const auto& [body, c] :
+         {std::pair<int, double>{e.upper.body, couple}, {e.lower.body, -couple}}) {
+      const int host = findHost(v, body);
+      if (v.bodies[host].role == BodyRole::kWheelset) moment[host] -= c;
+    }
+  }
   for (int w = 0; w < n_bodies; ++w) {
     const Body& body = v.bodies[w];
     if (body.role != BodyRole::kWheelset) continue;
@@ -186,10 +211,11 @@ StaticLoads calcStaticLoads(const VehicleDescription& v) {
       q.left_N = 0.5 * carried[w] + split;
       q.right_N = 0.5 * carried[w] - split;
     }
-    if (body.contact.present && !(std::min(q.left_N, q.right_N) > 0.0))
+    if (body.contact.present && needsWheelLoad(body.contact) &&
+        !(std::min(q.left_N, q.right_N) > 0.0))
       throw ModelError(v.source_file + ":" + std::to_string(body.source_line) + ": <link name=\"" +
-                       body.name + "\">: at rest its wheels would carry " +
-                       formatNumber(q.left_N) + " N (left) and " + formatNumber(q.right_N) +
+                       body.name + "\">: at rest its wheels would carry " + formatNumber(q.left_N) +
+                       " N (left) and " + formatNumber(q.right_N) +
                        " N (right); a wheel in contact needs a positive load");
   }
   return loads;

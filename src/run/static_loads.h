@@ -6,18 +6,21 @@
 // Statics: every rigid assembly (a free body and the bodies welded to it) gets bounce, pitch and
 // roll; a wheelset on its own mobilizer and a ground link are held (the rails, the ground); the
 // vertical components of the elements carry the weight (a Nishimura air spring with its static
-// stiffness k + k_U k_L / (k_U + k_L)); a wheelset welded to an assembly stands on two stiff
-// wheel springs at +-l0 (1e4 times the stiffest element: a frame on more wheels than it needs
-// shares its load as equal rails would). Bending, lateral and longitudinal springs carry nothing:
-// the weight is vertical and the vehicle is taken at its reference configuration, so a centre of
-// mass off the centre plane loads its sides unequally without rolling the body first.
+// stiffness k + k_U k_L / (k_U + k_L)), anti-roll bars share the roll moment; a wheelset welded
+// to an assembly stands on two stiff wheel springs at +-l0 (1e4 times the stiffest element: a
+// frame on more wheels than it needs shares its load as equal rails would). Bending, lateral and
+// longitudinal springs carry nothing: the statics is rigid, and the vehicle is taken at its
+// reference configuration, so a centre of mass off the centre plane loads its sides unequally
+// without rolling the body first.
 //
 // Weight forces: the reference configuration is the loaded equilibrium, so each force below is
-// constant, vertical and in balance with the others on every body that has them. A force f (up)
-// at height Z (above rail level, the files' z = 0) on a body that rolls by phi and pitches by
-// theta does work whose second order is -f Z (phi^2 + theta^2) / 2 about that body's centre of
-// mass once the forces on the body balance (their sum and moments vanish, so the reference point
-// of the heights does not matter): the weight terms K += f Z (roll^T roll [+ pitch^T pitch]).
+// constant, vertical and, with the anti-roll bars' static couples (which have no lever and are not
+// listed), in balance on every rigid assembly. A force f (up) at height Z on a body that rolls by
+// phi and pitches by theta does work whose second order is -f Z (phi^2 + theta^2) / 2 about its
+// centre of mass once the forces on the assembly balance (their sum and moments vanish, so the
+// datum of the heights does not matter; the files' z is used): the weight terms K += f Z
+// (roll^T roll [+ pitch^T pitch]). The forces stay vertical: a preloaded spring's own tilt (its
+// load over its length as a lateral stiffness) is left out, its lateral stiffness stands for it.
 // A body whose weight the rails carry through a welded wheelset (a rigid bogie's frame) is held
 // in roll by the rails in truth, which the lateral model leaves out; it gets no weight forces.
 #pragma once
@@ -58,9 +61,10 @@ struct StaticLoads {
   std::vector<WeightForce> forces;
 };
 
-// Throws ModelError "FILE:LINE: <link name=...>: ..." naming a body whose weight no vertical
-// element carries (statics has no solution), and a wheelset one of whose wheels would carry a
-// load that is not positive (the vehicle would tip).
+// Throws ModelError "FILE:LINE: <link name=...>: ..." naming a body whose weight (or its moment)
+// no vertical element carries (statics has no solution), and a wheelset whose contact needs its
+// loads (wheel_rail_contact.h) and one of whose wheels would carry a load that is not positive
+// (the vehicle would tip).
 StaticLoads calcStaticLoads(const VehicleDescription& vehicle);
 
 }  // namespace railsim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "model/element_law.h"
 #include "model/free_free_beam.h"
 #include "model/model_error.h"
 #include "model/number_text.h"
@@ -58,9 +59,9 @@ VehicleLayout::VehicleLayout(VehicleDescription vehicle, bool semi_active, Plane
   const bool roll_terms = weight_ != WeightTerms::kNone && hasLateralMotion(plane_);
   const bool pitch_terms = weight_ == WeightTerms::kAll && hasVerticalMotion(plane_);
   const bool loads_needed =
-      hasLateralMotion(plane_) &&
-      std::any_of(wheelsets_.begin(), wheelsets_.end(),
-                  [this](int w) { return !(vehicle_.bodies[w].contact.wheel_load_N > 0.0); });
+      hasLateralMotion(plane_) && std::any_of(wheelsets_.begin(), wheelsets_.end(), [this](int w) {
+        return needsWheelLoad(vehicle_.bodies[w].contact);
+      });
   if (roll_terms || pitch_terms || loads_needed) {
     StaticLoads loads = calcStaticLoads(vehicle_);
     wheel_loads_ = std::move(loads.wheels);
@@ -149,9 +150,17 @@ void VehicleLayout::checkLateral() const {
                "a wheelset of the lateral model needs its contact: rolling_radius, "
                "contact_half_distance and conicity on its <rail:wheelset>");
     if (body.welded_to < 0 && (!(body.mass_kg > 0.0) || !(body.yaw_inertia_kg_m2 > 0.0)))
-      fail(v, body.source_line,
-           linkTag(body) + "a wheelset of the lateral model needs <inertial> with its mass and izz");
+      fail(
+          v, body.source_line,
+          linkTag(body) + "a wheelset of the lateral model needs <inertial> with its mass and izz");
   }
+  // The lateral engines have no nonlinear elements yet (a bump stop acts in the vertical plane).
+  for (const SuspensionElement& e : v.elements)
+    if (!isLinear(e.kind))
+      fail(v, e.source_line,
+           "element \"" + e.name + "\": a " + e.law->getKindName() +
+               " acts in the vertical plane, on the Simbody engine; the lateral and 3d models "
+               "have no nonlinear elements yet");
   for (const SemiActiveDamper& d : v.semi_active_dampers)
     if (semi_active_ && v.elements[d.element].half_spacing_m > 0.0)
       fail(v, d.source_line,
@@ -322,7 +331,9 @@ std::vector<int> VehicleLayout::getControlledElements() const {
   return elements;
 }
 
-WheelLoads VehicleLayout::getWheelLoads(int wheelset) const { return wheel_loads_[wheelset]; }
+WheelLoads VehicleLayout::getWheelLoads(int wheelset) const {
+  return wheel_loads_[wheelset];
+}
 
 ContactCoefficients VehicleLayout::calcContact(int wheelset) const {
   const WheelLoads& q = wheel_loads_[wheelset];

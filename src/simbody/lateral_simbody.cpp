@@ -185,9 +185,7 @@ class WheelRailContactImpl : public SimTK::Force::Custom::Implementation {
         -2 * c_.f11_N * l0 *
             (l0 * yaw_rate / v + contact_.conicity * y / contact_.rolling_radius_m) +
         2 * c_.f23_N_m * lateral_creep - 2 * c_.f33_N_m2 * yaw_rate / v;
-    // At rail level, r0 below the centre (the creepages are the centre's).
-    wheelset_.applyForceToBodyPoint(s, Vec3(0, 0, -contact_.rolling_radius_m),
-                                    Vec3(0, force, 0), body_forces);
+    wheelset_.applyForceToBodyPoint(s, Vec3(0), Vec3(0, force, 0), body_forces);
     wheelset_.applyBodyTorque(s, Vec3(0, 0, moment), body_forces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }

@@ -136,14 +136,22 @@ SimbodyVehicle::SimbodyVehicle(const VehicleLayout& layout, const WheelsetExcita
     AttachmentPoint lower = makeEnd(layout_.getEnd(e, false));
     const double reference = calcReferenceElongation(e);
     SuspensionForceImpl* impl = nullptr;
-    if (element.kind == ElementKind::kSpringDamper) {
-      const double damping = layout_.getDamperOfElement(e) >= 0 ? 0.0 : element.damping_N_s_per_m;
-      impl = new SpringDamperImpl(forces_, upper, lower, reference, element.stiffness_N_per_m,
-                                  damping);
-    } else {
-      impl = new NishimuraAirSpringImpl(forces_, upper, lower, reference, element.stiffness_N_per_m,
-                                        element.upper_stiffness_N_per_m,
-                                        element.lower_stiffness_N_per_m, element.damping_N_s_per_m);
+    switch (element.kind) {
+      case ElementKind::kSpringDamper: {
+        const double damping = layout_.getDamperOfElement(e) >= 0 ? 0.0 : element.damping_N_s_per_m;
+        impl = new SpringDamperImpl(forces_, upper, lower, reference, element.stiffness_N_per_m,
+                                    damping);
+        break;
+      }
+      case ElementKind::kNishimuraAirSpring:
+        impl =
+            new NishimuraAirSpringImpl(forces_, upper, lower, reference, element.stiffness_N_per_m,
+                                       element.upper_stiffness_N_per_m,
+                                       element.lower_stiffness_N_per_m, element.damping_N_s_per_m);
+        break;
+      case ElementKind::kNonlinear:
+        impl = new ElementLawImpl(forces_, upper, lower, reference, element.law);
+        break;
     }
     SimTK::Force::Custom(forces_, impl);  // takes ownership
     elements_.push_back(impl);

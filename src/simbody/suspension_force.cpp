@@ -55,6 +55,22 @@ SimTK::Real SpringDamperImpl::calcPotentialEnergy(const SimTK::State& state) con
   return 0.5 * k_ * dl * dl;
 }
 
+ElementLawImpl::ElementLawImpl(const SimTK::GeneralForceSubsystem& forces, AttachmentPoint upper,
+                               AttachmentPoint lower, double reference_elongation_m,
+                               std::shared_ptr<const ElementLaw> law)
+    : SuspensionForceImpl(forces, std::move(upper), std::move(lower), reference_elongation_m),
+      law_(std::move(law)) {}
+
+ElementOutput ElementLawImpl::calcOutput(const SimTK::State&, double elongation_m,
+                                         double elongation_rate_m_s) const {
+  return {elongation_m, elongation_rate_m_s, law_->calcForce(elongation_m, elongation_rate_m_s),
+          law_->calcDissipatedPower(elongation_m, elongation_rate_m_s)};
+}
+
+SimTK::Real ElementLawImpl::calcPotentialEnergy(const SimTK::State& state) const {
+  return law_->calcPotentialEnergy(calcElongation(state));
+}
+
 NishimuraAirSpringImpl::NishimuraAirSpringImpl(
     const SimTK::GeneralForceSubsystem& forces, AttachmentPoint upper, AttachmentPoint lower,
     double reference_elongation_m, double stiffness_N_per_m, double upper_stiffness_N_per_m,

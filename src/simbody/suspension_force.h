@@ -3,6 +3,9 @@
 // its value in the reference configuration, positive in tension.
 #pragma once
 
+#include <memory>
+
+#include "model/element_law.h"
 #include "model/vehicle_description.h"
 #include "simbody/attachment_point.h"
 #include "simbody/simbody_include.h"
@@ -63,6 +66,23 @@ class SpringDamperImpl : public SuspensionForceImpl {
 
  private:
   double k_, c_;
+};
+
+// A registered element law (model/element_law.h: a bump stop): F_upper = law(dL, dL'), its
+// stored energy and dissipation the law's. One class for every nonlinear kind.
+class ElementLawImpl : public SuspensionForceImpl {
+ public:
+  ElementLawImpl(const SimTK::GeneralForceSubsystem& forces, AttachmentPoint upper,
+                 AttachmentPoint lower, double reference_elongation_m,
+                 std::shared_ptr<const ElementLaw> law);
+  SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+
+ protected:
+  ElementOutput calcOutput(const SimTK::State& state, double elongation_m,
+                           double elongation_rate_m_s) const override;
+
+ private:
+  std::shared_ptr<const ElementLaw> law_;
 };
 
 // The Nishimura air spring (thesis eq. 3.4.1-3.4.4): main spring k parallel to the upper spring

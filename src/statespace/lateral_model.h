@@ -13,8 +13,8 @@
 //   F_y = -2 f22 (y_w'/V - psi_w) - 2 f23 psi_w'/V - k_g y_w
 //   M_z = -2 f11 l0 (l0 psi_w'/V + lambda y_w / r0) + 2 f23 (y_w'/V - psi_w) - 2 f33 psi_w'/V
 // (Wickens' linear wheelset with conical wheels: the spin terms are those of the yaw rate and
-// the lateral creepage; f23 = f33 = 0 unless the wheelset's spin is on. Since issue 20, F_y acts
-// at rail level, r0 below the centre, and the weight's roll terms are in K: linear_model.h.)
+// the lateral creepage; f23 = f33 = 0 unless the wheelset's spin is on. Since issue 20 the
+// weight's roll terms are in K: linear_model.h.)
 //
 // The track's irregularity (per wheelset): the alignment y_a replaces y_w by y_w - y_a in the
 // gravitational and rolling-radius terms (the lateral creepage is that relative to the rail and

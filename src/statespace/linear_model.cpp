@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "run/element_components.h"
 #include "run/lateral_layout.h"
 #include "statespace/modal_matrices.h"
 #include "statespace/second_order.h"
@@ -28,6 +29,7 @@ Eigen::MatrixXd getBlock(const Eigen::MatrixXd& m, Eigen::Index row, Eigen::Inde
 }  // namespace
 
 LinearModel::LinearModel(const VehicleLayout& layout) : layout_(layout) {
+  requireLinearElements(layout_.getVehicle(), "the linear model");
   assembleInertia();
   assembleComponents();
   assembleWeight();
@@ -119,24 +121,21 @@ void LinearModel::assembleContact() {
     const WheelRailContact& contact = v.bodies[w].contact;
     const ContactCoefficients c = layout_.calcContact(w);
     contacts_.push_back(c);
-    // The creepages from the wheelset's centre (y, yaw); the lateral force acts at rail level,
-    // r0 below it (on a wheelset welded to a rolling frame, a lever in roll).
+    // At the wheelset's centre: its lever to rail level, r0, acts on a roll the rails hold (the
+    // imposed cross-level, or a frame's that stands on welded wheelsets; docs/validation.md).
     const Eigen::RowVectorXd y = toRow(layout_.getMotion(w).y);
     const Eigen::RowVectorXd yaw = toRow(layout_.getMotion(w).yaw);
-    const Eigen::RowVectorXd at_rail =
-        toRow(layout_.makePoint(w, {0.0, 0.0, -contact.rolling_radius_m}).jacobian[1]);
     const double l0 = contact.contact_half_distance_m;
     const double rolling = 2 * c.f11_N * l0 * contact.conicity / contact.rolling_radius_m;
-    contact_damping_ += 2 * c.f22_N * outer(at_rail, y) +
-                        2 * c.f23_N_m * (outer(at_rail, yaw) - outer(yaw, y)) +
+    contact_damping_ += 2 * c.f22_N * outer(y, y) + 2 * c.f23_N_m * (outer(y, yaw) - outer(yaw, y)) +
                         2 * (c.f11_N * l0 * l0 + c.f33_N_m2) * outer(yaw, yaw);
-    contact_stiffness_ += -2 * c.f22_N * outer(at_rail, yaw) +
-                          c.gravitational_stiffness_N_m * outer(at_rail, y) +
-                          rolling * outer(yaw, y) + 2 * c.f23_N_m * outer(yaw, yaw);
+    contact_stiffness_ += -2 * c.f22_N * outer(y, yaw) +
+                          c.gravitational_stiffness_N_m * outer(y, y) + rolling * outer(yaw, y) +
+                          2 * c.f23_N_m * outer(yaw, yaw);
     // The alignment y_a acts where y_w does in the gravitational and rolling-radius terms
     // (lateral_model.h).
     q_a_.col(static_cast<Eigen::Index>(contacts_.size()) - 1) =
-        (c.gravitational_stiffness_N_m * at_rail + rolling * yaw).transpose();
+        (c.gravitational_stiffness_N_m * y + rolling * yaw).transpose();
   }
 }
 

@@ -3,8 +3,7 @@
 // (the air springs') Q_y, N1, N2, N3, the weight forces (run/static_loads.h) their levers'
 // stiffness K += f Z roll^T roll (and pitch^T pitch with WeightTerms::kAll), and in the lateral
 // plane the wheelsets' contact C_c / V and K_c (Wickens' linear wheelset, as
-// statespace/lateral_model.h states it, each wheelset at its wheels' static loads, the lateral
-// force at rail level r0 below the wheelset's centre):
+// statespace/lateral_model.h states it, each wheelset at its wheels' static loads):
 //
 //   M x'' + (C + C_c / V) x' + (K + K_c) x = Q_y y + Q_u u_F + Q_a y_a
 //   N1 y' + N2 x + N3 y = 0

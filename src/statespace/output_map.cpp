@@ -50,19 +50,26 @@ Eigen::MatrixXd calcOutputMap(const StateSpaceModel& model, double step_s) {
       }
       case ChannelKind::kElementForce: {
         const SuspensionElement& element = vehicle.elements[i];
-        if (element.kind == ElementKind::kSpringDamper) {
-          map.row(row) = -element.stiffness_N_per_m * lambda.row(i) * x;
-          const int damper = layout.getDamperOfElement(i);
-          if (damper < 0)
-            map.row(row) -= element.damping_N_s_per_m * lambda.row(i) * xdot;
-          else  // the semi-active damper's force is part of the element's
-            map(row, uf + damper) += 1.0;
-        } else {  // Nishimura: -k dL - k_U (dL - y)
-          map.row(row) =
-              -(element.stiffness_N_per_m + element.upper_stiffness_N_per_m) * lambda.row(i) * x;
-          const std::vector<int>& air = model.getAirSpringElements();
-          const int k = static_cast<int>(std::find(air.begin(), air.end(), i) - air.begin());
-          map(row, model.airSpringOffset() + k) += element.upper_stiffness_N_per_m;
+        switch (element.kind) {
+          case ElementKind::kSpringDamper: {
+            map.row(row) = -element.stiffness_N_per_m * lambda.row(i) * x;
+            const int damper = layout.getDamperOfElement(i);
+            if (damper < 0)
+              map.row(row) -= element.damping_N_s_per_m * lambda.row(i) * xdot;
+            else  // the semi-active damper's force is part of the element's
+              map(row, uf + damper) += 1.0;
+            break;
+          }
+          case ElementKind::kNishimuraAirSpring: {  // -k dL - k_U (dL - y)
+            map.row(row) =
+                -(element.stiffness_N_per_m + element.upper_stiffness_N_per_m) * lambda.row(i) * x;
+            const std::vector<int>& air = model.getAirSpringElements();
+            const int k = static_cast<int>(std::find(air.begin(), air.end(), i) - air.begin());
+            map(row, model.airSpringOffset() + k) += element.upper_stiffness_N_per_m;
+            break;
+          }
+          case ElementKind::kNonlinear:  // StateSpaceModel refuses it
+            throw std::logic_error("a nonlinear element in the state-space outputs");
         }
         break;
       }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "run/element_components.h"
 #include "statespace/modal_matrices.h"
 #include "statespace/second_order.h"
 
@@ -25,6 +26,7 @@ StateSpaceModel::StateSpaceModel(const VehicleLayout& layout)
 
 void StateSpaceModel::validateControlled() const {
   const VehicleDescription& vehicle = layout_.getVehicle();
+  requireLinearElements(vehicle, "the state-space model");
   for (int e : controlled_) {
     if (e < 0 || e >= static_cast<int>(vehicle.elements.size()))
       throw std::invalid_argument("controlled element index out of range");
@@ -91,13 +93,19 @@ void StateSpaceModel::assemble() {
     const Eigen::VectorXd unit_force_q = lambda_ds.transpose() * lambda_ff;
 
     stiffness_ += element.stiffness_N_per_m * ltl;  // K_I, K_II (3.2.3, 3.2.6)
-    if (element.kind == ElementKind::kSpringDamper) {
-      const auto it = std::find(controlled_.begin(), controlled_.end(), e);
-      if (it == controlled_.end())
-        damping_ += element.damping_N_s_per_m * ltl;  // R_I, R_II (3.2.4, 3.2.7)
-      else
-        q_u_.col(it - controlled_.begin()) = unit_force_q;
-      continue;
+    switch (element.kind) {
+      case ElementKind::kSpringDamper: {
+        const auto it = std::find(controlled_.begin(), controlled_.end(), e);
+        if (it == controlled_.end())
+          damping_ += element.damping_N_s_per_m * ltl;  // R_I, R_II (3.2.4, 3.2.7)
+        else
+          q_u_.col(it - controlled_.begin()) = unit_force_q;
+        continue;
+      }
+      case ElementKind::kNishimuraAirSpring:
+        break;
+      case ElementKind::kNonlinear:  // refused in validateControlled
+        throw std::logic_error("a nonlinear element in the state-space model");
     }
     // Nishimura: the upper spring's force -k_U (Lambda x - y) on the upper end gives
     // Q_x = -k_U Lambda_ds^T Lambda_Ff Lambda and Q_y = +k_U Lambda_ds^T Lambda_Ff; K = K_1 - Q_x.

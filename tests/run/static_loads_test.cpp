@@ -16,8 +16,9 @@
 namespace railsim {
 namespace {
 
-// Per body that has weight forces: their sum, and their moments about its centre of mass (x
-// and y levers), relative to its weight.
+// Per body that has weight forces (none of these vehicles welds one to another, so each is its
+// own rigid assembly): their sum, and their moments about its centre of mass (x and y levers),
+// relative to its weight.
 void expectBalanced(const VehicleDescription& v, const StaticLoads& loads,
                     const std::string& what) {
   std::vector<double> sum(v.bodies.size(), 0.0), pitch(v.bodies.size(), 0.0),
@@ -51,8 +52,7 @@ double calcTotalWeight(const VehicleDescription& v) {
 }
 
 TEST(StaticLoadsTest, TheManchesterVehicleRestsOnEightEqualWheels) {
-  const VehicleDescription v =
-      loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf"));
+  const VehicleDescription v = loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf"));
   const StaticLoads loads = calcStaticLoads(v);
   expectBalanced(v, loads, "Manchester");
   const double weight = calcTotalWeight(v);
@@ -68,6 +68,20 @@ TEST(StaticLoadsTest, TheManchesterVehicleRestsOnEightEqualWheels) {
     EXPECT_EQ(v.bodies[f.body].role, BodyRole::kFree) << v.bodies[f.body].name;
 }
 
+// Each wheelset of the body on two pairs carries N = W/2 + m_w g with the moment W e/2: its
+// wheels N/2 +- W e/(4 l0).
+void expectWheelLoads(const test::BodyOnTwoPairs& p, const VehicleDescription& v,
+                      const StaticLoads& loads) {
+  const double weight = p.mass_kg * kGravity_m_s2;
+  const double n = weight / 2 + p.wheelset.mass_kg * kGravity_m_s2;
+  const double split = weight * p.centre_y_m / (4 * p.wheelset.l0_m);
+  for (const char* name : {"rear", "front"}) {
+    const WheelLoads& q = loads.wheels[v.findBody(name)];
+    EXPECT_NEAR(q.left_N, n / 2 + split, 1e-9 * weight) << name;
+    EXPECT_NEAR(q.right_N, n / 2 - split, 1e-9 * weight) << name;
+  }
+}
+
 // The body's weight W at y = e over two pairs at +-s: each pair takes W/2 and the moment W e/2,
 // so its sides W/4 (1 +- e/s); a wheelset (its own weight m_w g at its centre, wheels at +-l0)
 // then carries N = W/2 + m_w g with the moment W e/2: its wheels N/2 +- W e/(4 l0).
@@ -77,27 +91,43 @@ TEST(StaticLoadsTest, AnOffCentreBodyLoadsItsWheelsAsStaticsSays) {
   const VehicleDescription v = test::makeBodyOnTwoPairs(p);
   const StaticLoads loads = calcStaticLoads(v);
   expectBalanced(v, loads, "off centre");
+  expectWheelLoads(p, v, loads);
   const double weight = p.mass_kg * kGravity_m_s2;
-  const double n = weight / 2 + p.wheelset.mass_kg * kGravity_m_s2;
-  const double split = weight * p.centre_y_m / (4 * p.wheelset.l0_m);
-  for (const char* name : {"rear", "front"}) {
-    const WheelLoads& q = loads.wheels[v.findBody(name)];
-    EXPECT_NEAR(q.left_N, n / 2 + split, 1e-9 * weight) << name;
-    EXPECT_NEAR(q.right_N, n / 2 - split, 1e-9 * weight) << name;
-  }
   // The sides of each pair: on the body, the left side's force W/4 (1 + e/s) at y = s - e.
   int sides = 0;
   for (const WeightForce& f : loads.forces)
     if (f.body == v.findBody("body") && f.force_N > 0.0) {
       const bool left = f.offset_from_com_m[1] > 0.0;
-      EXPECT_NEAR(f.offset_from_com_m[1], (left ? 1 : -1) * p.half_spacing_m - p.centre_y_m,
-                  1e-12);
-      EXPECT_NEAR(f.force_N,
-                  weight / 4 * (1 + (left ? 1 : -1) * p.centre_y_m / p.half_spacing_m),
+      EXPECT_NEAR(f.offset_from_com_m[1], (left ? 1 : -1) * p.half_spacing_m - p.centre_y_m, 1e-12);
+      EXPECT_NEAR(f.force_N, weight / 4 * (1 + (left ? 1 : -1) * p.centre_y_m / p.half_spacing_m),
                   1e-9 * weight);
       ++sides;
     }
   EXPECT_EQ(sides, 4);
+}
+
+// The same body on springs at the centre line (no spread) with an anti-roll bar in each element:
+// the bars carry the moment W e, each wheelset's half of it as a couple, so its wheels carry the
+// same N/2 +- W e/(4 l0).
+TEST(StaticLoadsTest, AntiRollBarsShareTheRollMoment) {
+  test::BodyOnTwoPairs p;
+  p.centre_y_m = 0.05;
+  p.half_spacing_m = 0.0;
+  p.roll_stiffness_N_m_per_rad = 2e6;
+  const VehicleDescription v = test::makeBodyOnTwoPairs(p);
+  const StaticLoads loads = calcStaticLoads(v);
+  expectWheelLoads(p, v, loads);
+  // Without the bars nothing holds the body's roll: refused, naming the moment.
+  p.roll_stiffness_N_m_per_rad = 0.0;
+  try {
+    calcStaticLoads(test::makeBodyOnTwoPairs(p));
+    ADD_FAILURE() << "a roll moment nothing carries";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("<link name=\"body\">: no vertical element carries "
+                                         "its weight's roll moment"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(StaticLoadsTest, RefusesAVehicleStaticsCannotHold) {
@@ -119,9 +149,13 @@ TEST(StaticLoadsTest, RefusesAVehicleStaticsCannotHold) {
               std::string::npos)
         << e.what();
   }
-  // The centre of mass beyond what the wheels can take: a wheel would pull on its rail.
+  // The centre of mass beyond what the wheels can take: a wheel would pull on its rail, which
+  // matters where the contact's coefficients come from the loads (Kalker's table); given ones
+  // do without them.
   test::BodyOnTwoPairs p;
   p.centre_y_m = 0.9;
+  EXPECT_NO_THROW(calcStaticLoads(test::makeBodyOnTwoPairs(p)));
+  p.kalker = true;
   try {
     calcStaticLoads(test::makeBodyOnTwoPairs(p));
     ADD_FAILURE() << "a vehicle that tips";
@@ -140,8 +174,7 @@ TEST(StaticLoadsTest, AnAirSpringCarriesThroughItsSeriesSprings) {
   air.stiffness_N_per_m = 67400.0;
   air.upper_stiffness_N_per_m = 2740000.0;
   air.lower_stiffness_N_per_m = 1150800.0;
-  EXPECT_NEAR(calcStaticVerticalStiffness(air), 67400.0 + 2740000.0 * 1150800.0 / 3890800.0,
-              1e-6);
+  EXPECT_NEAR(calcStaticVerticalStiffness(air), 67400.0 + 2740000.0 * 1150800.0 / 3890800.0, 1e-6);
   EXPECT_EQ(parseWeightTerms("all"), WeightTerms::kAll);
   EXPECT_STREQ(getWeightTermsName(WeightTerms::kNone), "none");
   EXPECT_THROW(parseWeightTerms("pitch"), std::invalid_argument);

@@ -122,24 +122,13 @@ namespace {
 // Work put in by the wheelsets equals the change of stored energy plus what the dampers
 // dissipated, at every step end, to 1e-6 of the work.
 void expectEnergyBalance(const std::string& file) {
-  const VehicleDescription v = loadVehicle(test::sourcePath(file));
-  const StateSpaceModel layout(v);
-  const auto profile =
-      std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(55.6, 0.463, 24, 2e-3));
-  const ProfileExcitation track(profile, 100 / 3.6, calcWheelsetOffsets(v));
-  const SimbodyVehicle simbody(v, track);
-  SimulationOptions options;
-  options.duration_s = 2.0;
-  options.accuracy = 1e-8;
-  test::EnergyBalanceWatch watch(simbody);
   int steps = 0;
-  simulateSimbody(simbody, options, [&](const SimTK::State& s) {
-    watch(s);
-    ++steps;
-  });
+  const test::EnergyBalanceRun run =
+      test::runOnBroadbandTrack(loadVehicle(test::sourcePath(file)),
+                                [&](const SimbodyVehicle&, const SimTK::State&) { ++steps; });
   EXPECT_GT(steps, 100);
-  EXPECT_GT(watch.getLargestWork(), 1.0);  // joules: the track really did work
-  EXPECT_LT(watch.getWorstImbalance(), 1e-6 * watch.getLargestWork());
+  EXPECT_GT(run.largest_work_J, 1.0);  // joules: the track really did work
+  EXPECT_LT(run.worst_imbalance_J, 1e-6 * run.largest_work_J);
 }
 
 TEST(EnergyBalance, Config1) {

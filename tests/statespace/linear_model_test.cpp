@@ -200,10 +200,10 @@ TEST(LinearModelTest, TheWeightTermsMeetTheClosedForms) {
   const double k = p.stiffness_N_per_m, s = p.half_spacing_m, a = p.half_base_m;
   const double wh = p.mass_kg * kGravity_m_s2 * p.drop_m;
   for (WeightTerms terms : {WeightTerms::kNone, WeightTerms::kRoll, WeightTerms::kAll}) {
-    const double roll = (2 * k * s * s - (terms == WeightTerms::kNone ? 0.0 : wh)) /
-                        p.roll_inertia_kg_m2;
-    const double pitch = (2 * k * a * a - (terms == WeightTerms::kAll ? wh : 0.0)) /
-                         p.pitch_inertia_kg_m2;
+    const double roll =
+        (2 * k * s * s - (terms == WeightTerms::kNone ? 0.0 : wh)) / p.roll_inertia_kg_m2;
+    const double pitch =
+        (2 * k * a * a - (terms == WeightTerms::kAll ? wh : 0.0)) / p.pitch_inertia_kg_m2;
     const std::string what = getWeightTermsName(terms);
     const LinearModel lateral{VehicleLayout(v, false, Plane::kLateral, terms)};
     EXPECT_LT(calcDistanceToFrequency(lateral.calcA(20.0), roll), 1e-9) << what;
@@ -223,27 +223,6 @@ TEST(LinearModelTest, TheWeightTermsMeetTheClosedForms) {
                   LinearModel(VehicleLayout(thesis, false, Plane::kVertical)).calcA(1.0)),
               0.0)
         << file;
-  }
-}
-
-// The creep forces act at rail level, r0 below the wheelset's centre: on the rigid bogie (its
-// wheelsets welded to the frame, all centres at one height) the frame's roll takes r0 times the
-// lateral force's row, and its yaw and lateral rows are the centre's.
-TEST(LinearModelTest, TheCreepForcesActAtRailLevel) {
-  const test::WheelsetData w;
-  const LinearModel model{VehicleLayout(test::makeRigidBogie(w, 1.25), false, Plane::kLateral)};
-  const VehicleLayout& layout = model.getLayout();
-  int y = -1, roll = -1;
-  for (int c = 0; c < layout.getNumFree(); ++c) {
-    if (layout.getFreeCoordinates()[c].name == "frame.y") y = layout.getNumConstrained() + c;
-    if (layout.getFreeCoordinates()[c].name == "frame.roll") roll = layout.getNumConstrained() + c;
-  }
-  ASSERT_GE(y, 0);
-  ASSERT_GE(roll, 0);
-  for (const Eigen::MatrixXd* m : {&model.getContactDamping(), &model.getContactStiffness()}) {
-    ASSERT_GT(m->row(y).cwiseAbs().maxCoeff(), 0.0);
-    EXPECT_LT((m->row(roll) - w.r0_m * m->row(y)).cwiseAbs().maxCoeff(),
-              1e-12 * m->row(y).cwiseAbs().maxCoeff());
   }
 }
 

@@ -6,7 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <memory>
+
+#include "simbody/simbody_simulator.h"
 #include "simbody/simbody_vehicle.h"
+#include "track/track_profile.h"
+#include "track/wheelset_excitation.h"
 
 namespace railsim::test {
 
@@ -42,5 +47,28 @@ class EnergyBalanceWatch {
   double dissipated_ = 0.0, previous_dissipated_ = 0.0;
   bool monotonic_ = true;
 };
+
+struct EnergyBalanceRun {
+  double worst_imbalance_J = 0.0, largest_work_J = 0.0;
+};
+
+// The energy-balance run: 2 s on 24 sines from 55.6 to 0.463 m (2 mm the longest) at 100 km/h,
+// Simbody at accuracy 1e-8; `on_step(vehicle, state)` sees every step end too.
+template <class OnStep>
+EnergyBalanceRun runOnBroadbandTrack(const VehicleDescription& v, OnStep on_step) {
+  const auto profile =
+      std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(55.6, 0.463, 24, 2e-3));
+  const ProfileExcitation track(profile, 100 / 3.6, calcWheelsetOffsets(v));
+  const SimbodyVehicle simbody(v, track);
+  SimulationOptions options;
+  options.duration_s = 2.0;
+  options.accuracy = 1e-8;
+  EnergyBalanceWatch watch(simbody);
+  simulateSimbody(simbody, options, [&](const SimTK::State& s) {
+    watch(s);
+    on_step(simbody, s);
+  });
+  return {watch.getWorstImbalance(), watch.getLargestWork()};
+}
 
 }  // namespace railsim::test

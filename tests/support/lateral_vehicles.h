@@ -105,6 +105,7 @@ struct BodyOnTwoPairs {
   double mass_kg = 20000.0, roll_inertia_kg_m2 = 30000.0, pitch_inertia_kg_m2 = 400000.0;
   double stiffness_N_per_m = 1e6, half_spacing_m = 1.0, half_base_m = 4.0;
   double drop_m = 1.2, height_m = 2.0, centre_y_m = 0.0;
+  double roll_stiffness_N_m_per_rad = 0.0;  // an anti-roll bar in each pair element
   bool kalker = false;  // the wheels' coefficients from Kalker's table at their loads
   WheelsetData wheelset;
 };
@@ -118,23 +119,27 @@ inline VehicleDescription makeBodyOnTwoPairs(const BodyOnTwoPairs& p) {
       "\" ixy=\"0\" ixz=\"0\" iyy=\"" + formatNumber(p.pitch_inertia_kg_m2) +
       "\" iyz=\"0\" izz=\"" + formatNumber(p.pitch_inertia_kg_m2) + "\"/></inertial></link>\n";
   const std::string spring_z = formatNumber(p.height_m - p.drop_m);
-  for (const auto& [name, x] : {std::pair<const char*, double>{"rear", -p.half_base_m},
-                                {"front", p.half_base_m}}) {
+  for (const auto& [name, x] :
+       {std::pair<const char*, double>{"rear", -p.half_base_m}, {"front", p.half_base_m}}) {
     text += "<link name=\"" + std::string(name) + "\"><inertial><origin xyz=\"0 0 " +
             formatNumber(w.r0_m) + "\"/><mass value=\"" + formatNumber(w.mass_kg) +
             "\"/><inertia ixx=\"" + formatNumber(w.yaw_inertia_kg_m2) +
             "\" ixy=\"0\" ixz=\"0\" iyy=\"100\" iyz=\"0\" izz=\"" +
-            formatNumber(w.yaw_inertia_kg_m2) + "\"/></inertial></link>\n" +
-            "<joint name=\"to_" + name + "\" type=\"floating\"><parent link=\"body\"/><child link=\"" +
-            name + "\"/><origin xyz=\"" + formatNumber(x) + " 0 0\"/></joint>\n";
-    text += p.kalker ? "<rail:wheelset link=\"" + std::string(name) + "\" rolling_radius=\"" +
-                           formatNumber(w.r0_m) + "\" contact_half_distance=\"" +
-                           formatNumber(w.l0_m) + "\" conicity=\"" + formatNumber(w.conicity) +
-                           "\"/>\n"
-                     : formatContact(name, w);
+            formatNumber(w.yaw_inertia_kg_m2) + "\"/></inertial></link>\n" + "<joint name=\"to_" +
+            name + "\" type=\"floating\"><parent link=\"body\"/><child link=\"" + name +
+            "\"/><origin xyz=\"" + formatNumber(x) + " 0 0\"/></joint>\n";
+    text += p.kalker
+                ? "<rail:wheelset link=\"" + std::string(name) + "\" rolling_radius=\"" +
+                      formatNumber(w.r0_m) + "\" contact_half_distance=\"" + formatNumber(w.l0_m) +
+                      "\" conicity=\"" + formatNumber(w.conicity) + "\"/>\n"
+                : formatContact(name, w);
+    const std::string bar =
+        p.roll_stiffness_N_m_per_rad > 0.0
+            ? "\" roll_stiffness=\"" + formatNumber(p.roll_stiffness_N_m_per_rad)
+            : "";
     text += "<rail:spring_damper name=\"" + std::string(name) + "_pair\" stiffness=\"" +
             formatNumber(p.stiffness_N_per_m) + "\" damping=\"0\" half_spacing=\"" +
-            formatNumber(p.half_spacing_m) + "\"><rail:upper link=\"body\" xyz=\"" +
+            formatNumber(p.half_spacing_m) + bar + "\"><rail:upper link=\"body\" xyz=\"" +
             formatNumber(x) + " 0 " + spring_z + "\"/><rail:lower link=\"" + name +
             "\" xyz=\"0 0 " + spring_z + "\"/></rail:spring_damper>\n";
   }
