@@ -6,8 +6,8 @@
 //
 // Contract of a law: F(dL, dL') is the force on the upper end (up; the lower end gets the
 // opposite); F = -dV/d(dL) + F_d with V the stored energy and F_d dL' <= 0 the dissipative part,
-// so that the energy balance closes; F(0, 0) = 0, since the reference configuration is the loaded
-// equilibrium and a law carries nothing at rest (checked when the file is read).
+// so that the energy balance closes; F(0, 0) = 0 and V(0) = 0, since the reference configuration
+// is the loaded equilibrium and a law carries nothing at rest (checked when the file is read).
 #pragma once
 
 #include <tinyxml2.h>

@@ -364,9 +364,9 @@ class Loader {
       xml_.rejectUnknownAttributes(element, allowed);
       e.kind = ElementKind::kNonlinear;
       e.law = type->read(xml_, element);
-      if (e.law->calcForce(0.0, 0.0) != 0.0)
+      if (e.law->calcForce(0.0, 0.0) != 0.0 || e.law->calcPotentialEnergy(0.0) != 0.0)
         xml_.fail(element, std::string("a ") + e.law->getKindName() +
-                               " must carry nothing at rest (the loaded equilibrium)");
+                               " must carry and store nothing at rest (the loaded equilibrium)");
       readEnds(element, e);
       return;
     }

@@ -136,7 +136,8 @@ void requireLinearElements(const VehicleDescription& v, const std::string& model
     if (!isLinear(e.kind))
       throw ModelError(v.source_file + ":" + std::to_string(e.source_line) + ": element \"" +
                        e.name + "\": a " + e.law->getKindName() + " is nonlinear, and " + model +
-                       " is linear (railsim simulate --engine simbody takes it)");
+                       " is linear (only railsim simulate and study on the Simbody engine take "
+                       "it)");
 }
 
 double calcStaticVerticalStiffness(const SuspensionElement& e) {

@@ -35,8 +35,8 @@ bool hasPassiveViscousPart(ElementKind kind);
 // Whether the linear models take the kind (a registered law, element_law.h, is nonlinear).
 bool isLinear(ElementKind kind);
 // Throws ModelError "FILE:LINE: element "NAME": a bump stop is nonlinear, and `model` is
-// linear (railsim simulate --engine simbody takes it)" for the first element of a kind that is
-// not linear.
+// linear (only railsim simulate and study on the Simbody engine take it)" for the first element
+// of a kind that is not linear.
 void requireLinearElements(const VehicleDescription& vehicle, const std::string& model);
 
 // The element's vertical stiffness at rest (N/m, the pair's total): a spring-damper's k, a

@@ -27,8 +27,10 @@ bool isMirrorImage(const SuspensionElement& a, const SuspensionElement& b) {
            p.offset_from_com_m[1] == -q.offset_from_com_m[1] &&
            p.offset_from_com_m[2] == q.offset_from_com_m[2];
   };
-  return a.kind == b.kind && mirrored(a.upper, b.upper) && mirrored(a.lower, b.lower) &&
-         a.stiffness_N_per_m == b.stiffness_N_per_m && a.damping_N_s_per_m == b.damping_N_s_per_m &&
+  // Two laws pair only as one (their parameters are the law's own).
+  return a.kind == b.kind && a.law == b.law && mirrored(a.upper, b.upper) &&
+         mirrored(a.lower, b.lower) && a.stiffness_N_per_m == b.stiffness_N_per_m &&
+         a.damping_N_s_per_m == b.damping_N_s_per_m &&
          a.upper_stiffness_N_per_m == b.upper_stiffness_N_per_m &&
          a.lower_stiffness_N_per_m == b.lower_stiffness_N_per_m &&
          a.lateral_stiffness_N_per_m == b.lateral_stiffness_N_per_m &&
@@ -105,6 +107,13 @@ void VehicleLayout::checkVertical() const {
 
 void VehicleLayout::checkLateral() const {
   const VehicleDescription& v = vehicle_;
+  // The lateral engines have no nonlinear elements yet (a bump stop acts in the vertical plane).
+  for (const SuspensionElement& e : v.elements)
+    if (!isLinear(e.kind))
+      fail(v, e.source_line,
+           "element \"" + e.name + "\": a " + e.law->getKindName() +
+               " acts in the vertical plane, on the Simbody engine; the lateral and 3d models "
+               "have no nonlinear elements yet");
   if (free_.empty()) fail(v, 1, "the lateral model has no coordinate (every link ground)");
   if (wheelsets_.empty())
     fail(v, 1, "the lateral model needs a wheelset on the rails (a <rail:wheelset> with contact)");
@@ -154,13 +163,6 @@ void VehicleLayout::checkLateral() const {
           v, body.source_line,
           linkTag(body) + "a wheelset of the lateral model needs <inertial> with its mass and izz");
   }
-  // The lateral engines have no nonlinear elements yet (a bump stop acts in the vertical plane).
-  for (const SuspensionElement& e : v.elements)
-    if (!isLinear(e.kind))
-      fail(v, e.source_line,
-           "element \"" + e.name + "\": a " + e.law->getKindName() +
-               " acts in the vertical plane, on the Simbody engine; the lateral and 3d models "
-               "have no nonlinear elements yet");
   for (const SemiActiveDamper& d : v.semi_active_dampers)
     if (semi_active_ && v.elements[d.element].half_spacing_m > 0.0)
       fail(v, d.source_line,

@@ -7,6 +7,7 @@
 
 #include "model/model_error.h"
 #include "model/wheel_rail_contact.h"
+#include "run/element_components.h"
 #include "run/simulation_options.h"
 #include "simbody/simbody_include.h"
 
@@ -383,7 +384,6 @@ class LateralSystem {
       // The pair across the track: each side half the pair's stiffness and damping.
       const double d = e.half_spacing_m;
       if (d > 0.0) {
-        const bool air = e.kind == ElementKind::kNishimuraAirSpring;
         for (double side : {d, -d}) {
           const railsim::Vec3 up_side = {up[0], up[1] + side, up[2]};
           const railsim::Vec3 down_side = {down[0], down[1] + side, down[2]};
@@ -392,7 +392,7 @@ class LateralSystem {
           addSpring(u, l, Vec3(1, 0, 0), 0.5 * e.longitudinal_stiffness_N_per_m,
                     0.5 * e.longitudinal_damping_N_s_per_m);
           addSpring(u, l, Vec3(0, 0, 1), 0.5 * e.stiffness_N_per_m,
-                    air ? 0.0 : 0.5 * e.damping_N_s_per_m);
+                    hasPassiveViscousPart(e.kind) ? 0.5 * e.damping_N_s_per_m : 0.0);
         }
       }
       const auto body = [&](int b) {
@@ -402,10 +402,18 @@ class LateralSystem {
                           findTrackIndex(e.lower.body), track_};
       if (e.roll_stiffness_N_m_per_rad > 0.0)
         SimTK::Force::Custom(forces_, new RollSpringImpl(ends, e.roll_stiffness_N_m_per_rad));
-      if (e.kind == ElementKind::kNishimuraAirSpring && d > 0.0) {
-        auto* roll = new AirSpringRollImpl(forces_, ends, d, e);
-        SimTK::Force::Custom(forces_, roll);  // takes ownership
-        air_springs_.push_back(roll);
+      switch (e.kind) {
+        case ElementKind::kNishimuraAirSpring:
+          if (d > 0.0) {
+            auto* roll = new AirSpringRollImpl(forces_, ends, d, e);
+            SimTK::Force::Custom(forces_, roll);  // takes ownership
+            air_springs_.push_back(roll);
+          }
+          break;
+        case ElementKind::kSpringDamper:
+          break;
+        case ElementKind::kNonlinear:  // VehicleLayout's lateral plane refuses it
+          throw std::logic_error("a nonlinear element in the lateral Simbody engine");
       }
     }
   }

@@ -4,16 +4,40 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/element_law.h"
 #include "model/model_error.h"
 #include "model/number_text.h"
+#include "run/element_components.h"
 
 namespace railsim {
 namespace {
 
-// Samples one realized state into the layout's channels.
+// A nonlinear element's force channel (model/element_law.h): its law has a kink (a bump stop
+// closing), which a cubic through step ends would overshoot, so the samples carry the element's
+// elongation and rate (smooth) in two hidden columns and the law is evaluated after interpolation.
+struct LawChannel {
+  size_t channel, elongation, rate;  // columns
+  int element;
+};
+
+std::vector<LawChannel> findLawChannels(const VehicleLayout& layout) {
+  std::vector<LawChannel> found;
+  const std::vector<Channel>& channels = layout.getChannels();
+  for (size_t c = 0; c < channels.size(); ++c)
+    if (channels[c].kind == ChannelKind::kElementForce &&
+        !isLinear(layout.getVehicle().elements[channels[c].index].kind)) {
+      const size_t hidden = channels.size() + 2 * found.size();
+      found.push_back({c, hidden, hidden + 1, channels[c].index});
+    }
+  return found;
+}
+
+// Samples one realized state into the layout's channels (and the law channels' hidden columns).
 class Recorder {
  public:
-  explicit Recorder(const SimbodyVehicle& vehicle) : vehicle_(vehicle) {}
+  explicit Recorder(const SimbodyVehicle& vehicle)
+      : vehicle_(vehicle), laws_(findLawChannels(vehicle.getLayout())) {}
+  const std::vector<LawChannel>& getLawChannels() const { return laws_; }
 
   // The channels at a state realized to Stage::Acceleration.
   std::vector<double> sample(const SimTK::State& state) const {
@@ -77,20 +101,28 @@ class Recorder {
                                  channels[c].name);
       }
     }
+    for (const LawChannel& law : laws_) {
+      const ElementOutput& out = vehicle_.getElement(law.element).getOutput(state);
+      sample.push_back(out.elongation_m);
+      sample.push_back(out.elongation_rate_m_s);
+    }
     return sample;
   }
 
  private:
   const SimbodyVehicle& vehicle_;
+  std::vector<LawChannel> laws_;
 };
 
 // Turns channel values at the integrator's step ends into samples at the output times, by cubic
 // Lagrange interpolation through the four step ends around each sample: no extra realizations.
 class Resampler {
  public:
-  Resampler(const std::vector<Channel>& channels, double interval_s, long samples)
-      : interval_s_(interval_s), samples_(samples) {
-    for (const Channel& channel : channels) history_.names.push_back(channel.name);
+  // `laws`: the law channels whose hidden columns follow the channels (see LawChannel).
+  Resampler(const VehicleLayout& layout, std::vector<LawChannel> laws, double interval_s,
+            long samples)
+      : layout_(layout), laws_(std::move(laws)), interval_s_(interval_s), samples_(samples) {
+    for (const Channel& channel : layout.getChannels()) history_.names.push_back(channel.name);
   }
 
   // A step end, in time order. Samples up to the second-newest point are emitted once the
@@ -123,9 +155,15 @@ class Resampler {
     for (size_t i = 0; i < n; ++i)
       for (size_t c = 0; c < value.size(); ++c) value[c] += weights[i] * points_[i][c];
     value[0] = t;
+    for (const LawChannel& law : laws_)
+      value[law.channel] = layout_.getVehicle().elements[law.element].law->calcForce(
+          value[law.elongation], value[law.rate]);
+    value.resize(history_.names.size());
     return value;
   }
 
+  const VehicleLayout& layout_;
+  std::vector<LawChannel> laws_;
   double interval_s_;
   long samples_;
   long next_ = 0;
@@ -191,7 +229,8 @@ TimeHistory simulatePassive(const SimbodyVehicle& vehicle, const SimulationOptio
   const Recorder recorder(vehicle);
   const long samples = std::lround(options.duration_s / options.output_interval_s);
   const double end_time = samples * options.output_interval_s;
-  Resampler resampler(vehicle.getLayout().getChannels(), options.output_interval_s, samples);
+  Resampler resampler(vehicle.getLayout(), recorder.getLawChannels(), options.output_interval_s,
+                      samples);
   const StepBudget budget(vehicle, options.duration_s);
   RunClock clock(options);
   const SimTK::State& now = integrator.getState();
@@ -255,6 +294,7 @@ TimeHistory simulateControlled(const SimbodyVehicle& vehicle, const SimulationOp
     if (on_step) on_step(now);
     if (!every_sample || std::abs(now.getTime() - k * dt) <= 1e-9 * dt) {
       std::vector<double> record = values;
+      record.resize(history.names.size());  // a step end itself: no law channel to evaluate
       if (every_sample && k > 0)
         for (size_t c : held) record[c] = previous[c];
       record[0] = k * dt;

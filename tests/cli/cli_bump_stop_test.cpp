@@ -43,9 +43,9 @@ TEST(CliBumpStopTest, SimbodyRunsItTheStateSpaceEngineRefusesIt) {
     }
   EXPECT_TRUE(found);
   EXPECT_GT(largest, 1e3);  // newtons: ERRI B176 high at 200 km/h closes its 2 mm
-  // It only pushes; the samples between the integrator's step ends are a cubic through four of
-  // them, which undershoots a little where the stop closes (docs/validation.md).
-  EXPECT_GT(smallest, -0.01 * largest);
+  // It only pushes: between the integrator's step ends its law is evaluated at the interpolated
+  // elongation, never a cubic through the kink where it closes.
+  EXPECT_EQ(smallest, 0.0);
   fs::remove_all(dir);
 }
 

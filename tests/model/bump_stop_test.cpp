@@ -79,8 +79,8 @@ TEST(BumpStopTest, TheLinearModelsRefuseItByName) {
     ADD_FAILURE() << "a nonlinear element in the state-space model";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("element \"stop_11\": a bump stop is nonlinear, and the "
-                                         "state-space model is linear (railsim simulate --engine "
-                                         "simbody takes it)"),
+                                         "state-space model is linear (only railsim simulate and "
+                                         "study on the Simbody engine take it)"),
               std::string::npos)
         << e.what();
   }
