@@ -24,15 +24,22 @@ class Engine {
   virtual ~Engine() = default;
   virtual EngineKind getKind() const = 0;
   virtual const VehicleLayout& getLayout() const = 0;
-  // From equilibrium over options.duration_s. `control` is required for a semi-active layout
-  // (each call starts a fresh controller from it) and ignored otherwise. Throws
-  // std::invalid_argument for options the engine cannot honour, ControllerSetupError,
-  // ControllerRunError and SimulationError.
-  virtual TimeHistory simulate(const WheelsetExcitation& excitation,
-                               const SimulationOptions& options,
+  // From equilibrium over options.duration_s on `track` (its speed matters with the lateral
+  // plane, where it must be positive). `control` is required for a semi-active layout (each call
+  // starts a fresh controller from it) and ignored otherwise. Throws std::invalid_argument for
+  // options the engine cannot honour, ControllerSetupError, ControllerRunError and
+  // SimulationError.
+  virtual TimeHistory simulate(const TrackExcitation& track, const SimulationOptions& options,
                                const ControlOptions* control = nullptr) const = 0;
-  // The passive state matrix A over v = {x_F'; x_F; y} (the state-space model's order).
-  virtual Eigen::MatrixXd calcStateMatrix() const = 0;
+  // The vertical profile alone (the vertical plane's runs).
+  TimeHistory simulate(const WheelsetExcitation& vertical, const SimulationOptions& options,
+                       const ControlOptions* control = nullptr) const {
+    return simulate(TrackExcitation{&vertical}, options, control);
+  }
+  // The passive state matrix A over v = {x_F'; x_F; y} (the linear model's order) at forward
+  // speed speed_m_s (positive with the lateral plane: std::invalid_argument otherwise).
+  virtual Eigen::MatrixXd calcStateMatrix(double speed_m_s) const = 0;
+  Eigen::MatrixXd calcStateMatrix() const { return calcStateMatrix(0.0); }
 };
 
 std::unique_ptr<Engine> makeEngine(EngineKind kind, const VehicleLayout& layout);

@@ -4,30 +4,32 @@
 
 namespace railsim {
 
-double AttachmentPoint::calcHeight(const SimTK::State& state) const {
-  double height = body_.findStationLocationInGround(state, station_B_)[SimTK::ZAxis];
+double AttachmentPoint::calcPosition(const SimTK::State& state) const {
+  double position = body_.findStationLocationInGround(state, station_B_)[axis_];
   for (size_t i = 0; i < shape_.size(); ++i)
-    height += shape_[i] * beam_->getModalPosition(state, static_cast<int>(i));
-  return height;
+    position += shape_[i] * beam_->getModalPosition(state, static_cast<int>(i));
+  return position;
 }
 
-double AttachmentPoint::calcVerticalVelocity(const SimTK::State& state) const {
-  double velocity = body_.findStationVelocityInGround(state, station_B_)[SimTK::ZAxis];
+double AttachmentPoint::calcVelocity(const SimTK::State& state) const {
+  double velocity = body_.findStationVelocityInGround(state, station_B_)[axis_];
   for (size_t i = 0; i < shape_.size(); ++i)
     velocity += shape_[i] * beam_->getModalVelocity(state, static_cast<int>(i));
   return velocity;
 }
 
-double AttachmentPoint::calcVerticalAcceleration(const SimTK::State& state) const {
-  double acceleration = body_.findStationAccelerationInGround(state, station_B_)[SimTK::ZAxis];
+double AttachmentPoint::calcAcceleration(const SimTK::State& state) const {
+  double acceleration = body_.findStationAccelerationInGround(state, station_B_)[axis_];
   for (size_t i = 0; i < shape_.size(); ++i)
     acceleration += shape_[i] * beam_->getModalAcceleration(state, static_cast<int>(i));
   return acceleration;
 }
 
-void AttachmentPoint::applyVerticalForce(const SimTK::State& state, double force_up_N,
-                                         SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
-  body_.applyForceToBodyPoint(state, station_B_, SimTK::Vec3(0, 0, force_up_N), body_forces);
+void AttachmentPoint::applyForce(const SimTK::State& state, double force_N,
+                                 SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
+  SimTK::Vec3 force(0);
+  force[axis_] = force_N;
+  body_.applyForceToBodyPoint(state, station_B_, force, body_forces);
 }
 
 }  // namespace railsim

@@ -20,8 +20,8 @@ void EnergyMonitorImpl::realizeAcceleration(const SimTK::State& state) const {
   double input = 0.0;
   for (const WheelsetEnd& end : wheelset_ends_) {
     const double f_upper = end.element->getOutput(state).upper_force_N;
-    input += end.upper ? -f_upper * end.element->getUpper().calcVerticalVelocity(state)
-                       : f_upper * end.element->getLower().calcVerticalVelocity(state);
+    input += end.upper ? -f_upper * end.element->getUpper().calcVelocity(state)
+                       : f_upper * end.element->getLower().calcVelocity(state);
   }
   double dissipated = 0.0;
   for (const SuspensionForceImpl* e : elements_)

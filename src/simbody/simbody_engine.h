@@ -1,5 +1,5 @@
 // The Simbody engine behind the Engine interface: a SimbodyVehicle per run (it holds the track),
-// with the control sampler when the layout is semi-active.
+// with the control sampler when the layout is semi-active; any planes.
 #pragma once
 
 #include "run/engine.h"
@@ -13,9 +13,12 @@ class SimbodyEngine : public Engine {
   const VehicleLayout& getLayout() const override { return layout_; }
   // The output interval must divide the control's sample time, so that both engines record the
   // held values at the same instants.
-  TimeHistory simulate(const WheelsetExcitation& excitation, const SimulationOptions& options,
+  using Engine::calcStateMatrix;
+  using Engine::simulate;
+  TimeHistory simulate(const TrackExcitation& track, const SimulationOptions& options,
                        const ControlOptions* control) const override;
-  Eigen::MatrixXd calcStateMatrix() const override;
+  // Central differences about equilibrium (simbody_linearization.h).
+  Eigen::MatrixXd calcStateMatrix(double speed_m_s) const override;
 
  private:
   VehicleLayout layout_;

@@ -53,7 +53,7 @@ class Recorder {
           value = state.getTime();
           break;
         case ChannelKind::kWheelsetInput:
-          value = vehicle_.getBody(layout.getConstrainedCoordinates()[i].body).getOneQ(state, 0);
+          value = vehicle_.getMobilizer(layout.getConstrainedCoordinates()[i]).getOneQ(state, 0);
           break;
         case ChannelKind::kCoordinate:
           value = vehicle_.getCoordinateValue(state, free[i]);
@@ -64,23 +64,28 @@ class Recorder {
         case ChannelKind::kSupportPosition:
         case ChannelKind::kSupportAcceleration: {
           const SupportPoint& p = layout.getSupportPoints()[i];
-          const SuspensionForceImpl& e = vehicle_.getElement(p.element);
-          const AttachmentPoint& point = p.upper ? e.getUpper() : e.getLower();
-          value = channels[c].kind == ChannelKind::kSupportPosition
-                      ? point.calcHeight(state)
-                      : point.calcVerticalAcceleration(state);
+          const AttachmentPoint& point = vehicle_.getEnd(p.element, p.upper);
+          value = channels[c].kind == ChannelKind::kSupportPosition ? point.calcPosition(state)
+                                                                    : point.calcAcceleration(state);
           break;
         }
-        case ChannelKind::kElementForce: {
-          value = vehicle_.getElement(i).getOutput(state).upper_force_N;
+        case ChannelKind::kElementForce: {  // its vertical force, the sides' sum
+          value = 0.0;
+          for (const SuspensionForceImpl* part : vehicle_.getVerticalParts(i))
+            value += part->getOutput(state).upper_force_N;
           const int damper = layout.getDamperOfElement(i);
           if (damper >= 0) value += vehicle_.getDamper(damper).getOutput(state).upper_force_N;
           break;
         }
-        case ChannelKind::kElementDamperForce:  // -c dL' of its -k dL - c dL' (it kept its c)
-          value = -layout.getVehicle().elements[i].damping_N_s_per_m *
-                  vehicle_.getElement(i).getOutput(state).elongation_rate_m_s;
+        case ChannelKind::kElementDamperForce: {  // -c dL' of its -k dL - c dL' (it kept its c)
+          const std::vector<const SuspensionForceImpl*>& parts = vehicle_.getVerticalParts(i);
+          double rate = 0.0;
+          for (const SuspensionForceImpl* part : parts)
+            rate += part->getOutput(state).elongation_rate_m_s;
+          value = -layout.getVehicle().elements[i].damping_N_s_per_m * rate /
+                  static_cast<double>(parts.size());
           break;
+        }
         case ChannelKind::kDamperRequiredForce:
           value = vehicle_.getDamper(i).getRequiredForce(state);
           break;
@@ -96,9 +101,11 @@ class Recorder {
         case ChannelKind::kDamperElongationRate:
           value = vehicle_.getDamper(i).getOutput(state).elongation_rate_m_s;
           break;
-        case ChannelKind::kWheelsetAlignment:  // the lateral plane's (a vertical layout has none)
-          throw std::logic_error("the vertical Simbody vehicle has no channel " +
-                                 channels[c].name);
+        case ChannelKind::kWheelsetAlignment: {
+          const WheelsetExcitation* alignment = vehicle_.getTrack().alignment;
+          value = alignment ? alignment->calcMotion(i, state.getTime()).z_m : 0.0;
+          break;
+        }
       }
     }
     for (const LawChannel& law : laws_) {

@@ -1,14 +1,28 @@
-// The multibody vehicle on Simbody, built from the same VehicleDescription as the state-space
-// model. Free bodies get bounce (a Slider along the Ground vertical) and pitch (a Pin about the
-// lateral axis, positive nose-up) through a massless intermediate frame; wheelsets are Sliders
-// whose motion is prescribed by a WheelsetExcitation; suspension elements are Force::Custom
-// elements acting vertically between body points; each flexible body adds a modal force element
-// with its bending coordinates in z.
+// The multibody vehicle on Simbody, built from a VehicleLayout of any planes, the same
+// description the linear models take.
 //
-// Gravity is left out: all coordinates are measured from the static equilibrium, where the
-// preload of every spring balances the weight exactly as in the thesis's linear model; the
-// shipped models put every point at the centres' height, so preload would add no geometric
-// stiffness either.
+// Mobilizers: each body's coordinates in the layout, as a chain from Ground through massless
+// frames to the body that carries the mass, in this order: lateral slider (Ground y), bounce
+// slider (Ground z), yaw pin (z), roll pin (x), pitch pin (about -y, positive nose-up as in the
+// thesis), the ones the planes have. A wheelset's bounce and roll are prescribed by the track
+// (vertical profile, cross-level); a body welded by a fixed joint is welded to its host; a ground
+// link is Ground. The frames sit at the centres of mass, aligned with the vehicle frame at q = 0.
+//
+// Suspension elements are Force::Custom elements along fixed Ground axes between element ends
+// (suspension_force.h): the kind's vertical part (a spring-damper, a Nishimura air spring with its
+// z-variable, a registered law, a semi-active damper) and, with the lateral plane, its lateral
+// part (k_y, c_y) and its longitudinal part (k_x, c_x, whose ends sit on the body without its
+// pitch: the layout leaves a longitudinal spring's pitch lever out, see BodyPoint), an anti-roll
+// bar's torque and each wheelset's contact (lateral_forces.h). With the lateral plane a pair
+// across the track (half_spacing s) is its two sides at +-s, each with half the values, so that
+// roll sees them; in the vertical plane alone it acts at its centre. Each flexible body adds a
+// modal force element with its bending coordinates in z.
+//
+// Gravity is left out: coordinates are measured from the static equilibrium, where the preload of
+// every spring balances the weight exactly as in the thesis's linear model. The weight's terms
+// (run/static_loads.h) are the layout's weight forces as constant vertical forces: on the body
+// without its pitch for WeightTerms::kRoll, on the body itself for kAll, so that both engines
+// take the same terms.
 #pragma once
 
 #include <memory>
@@ -35,12 +49,16 @@ struct CoordinateSlots {
 
 class SimbodyVehicle {
  public:
-  // `excitation` (and `control`, when given) must outlive this object. With a semi-active layout,
-  // `control` is required: its dampers replace their elements' dampers, and a periodic event
-  // handler samples it. Throws std::invalid_argument when the description has a body the vertical
-  // model cannot mobilize or when the control is missing.
-  SimbodyVehicle(const VehicleLayout& layout, const WheelsetExcitation& excitation,
+  // The track's excitations (and `control`, when given) must outlive this object; the track's
+  // speed must be positive and finite when the layout has the lateral plane (std::invalid_argument
+  // otherwise). With a semi-active layout, `control` is required: its dampers replace their
+  // elements' dampers, and a periodic event handler samples it (std::invalid_argument without it).
+  SimbodyVehicle(const VehicleLayout& layout, const TrackExcitation& track,
                  SampledControl* control = nullptr);
+  // The vertical profile alone.
+  SimbodyVehicle(const VehicleLayout& layout, const WheelsetExcitation& vertical,
+                 SampledControl* control = nullptr)
+      : SimbodyVehicle(layout, TrackExcitation{&vertical}, control) {}
   // A passive vehicle with the description's own layout.
   SimbodyVehicle(const VehicleDescription& vehicle, const WheelsetExcitation& excitation)
       : SimbodyVehicle(VehicleLayout(vehicle), excitation) {}
@@ -57,19 +75,35 @@ class SimbodyVehicle {
   // The default state at equilibrium, realized to Stage::Model (topology realized once here).
   const SimTK::State& getDefaultState() const { return default_state_; }
 
-  // Per description body: the mobilized body that carries its mass (the pitch pin of a free
-  // body, the slider of a wheelset).
-  const SimTK::MobilizedBody& getBody(int body) const { return bodies_[body]; }
+  const TrackExcitation& getTrack() const { return track_; }
+  // Per description body: the mobilized body that carries its mass (the last of its chain; Ground
+  // for a ground link).
+  const SimTK::MobilizedBody& getBody(int body) const { return mobilizers_[body].mass; }
+  // The mobilizer whose one q is the coordinate (a layout coordinate other than bending).
+  const SimTK::MobilizedBody& getMobilizer(const Coordinate& coordinate) const;
   // For free bodies the bounce slider (whose q is z) and the pitch pin (whose q is theta).
-  const SimTK::MobilizedBody& getBounceMobilizer(int body) const { return bounce_[body]; }
-  const SimTK::MobilizedBody& getPitchMobilizer(int body) const { return bodies_[body]; }
-  // Per description element, in order.
-  const SuspensionForceImpl& getElement(int element) const { return *elements_[element]; }
+  const SimTK::MobilizedBody& getBounceMobilizer(int body) const {
+    return mobilizers_[body].bounce;
+  }
+  const SimTK::MobilizedBody& getPitchMobilizer(int body) const { return mobilizers_[body].pitch; }
+  // Per description element, the forces of its vertical part: one at its centre, or its two
+  // sides at +s and -s (a pair with the lateral plane); empty for an element without one.
+  const std::vector<const SuspensionForceImpl*>& getVerticalParts(int element) const {
+    return vertical_parts_[element];
+  }
+  // The element's one vertical part (every element has exactly one in the vertical plane alone);
+  // throws std::logic_error for an element with none or with two sides.
+  const SuspensionForceImpl& getElement(int element) const;
+  // The element's upper or lower end at its centre, vertical, with the beam's deflection on a
+  // flexible body (the support points' channels).
+  const AttachmentPoint& getEnd(int element, bool upper) const {
+    return ends_[2 * element + !upper];
+  }
   // Per description flexible body, in order.
   const ModalBeamImpl& getBeam(int flexible) const { return *beams_[flexible]; }
   // The beam of a flexible description body.
   const ModalBeamImpl& getBeamOfBody(int body) const { return *beams_[flexible_of_body_[body]]; }
-  int getNumElements() const { return static_cast<int>(elements_.size()); }
+  int getNumElements() const { return static_cast<int>(vertical_parts_.size()); }
   // Per semi-active damper of the layout, in order.
   const SemiActiveDamperImpl& getDamper(int damper) const { return *dampers_[damper]; }
   int getNumDampers() const { return static_cast<int>(dampers_.size()); }
@@ -83,26 +117,44 @@ class SimbodyVehicle {
   void sampleControl(SimTK::State& state) const;
   const EnergyMonitorImpl& getEnergyMonitor() const { return *energy_; }
   // Stored energy: kinetic energy of the free bodies and the modes, potential energy of the
-  // springs and modes [J]; needs Stage::Velocity (the modes' part reads z).
+  // springs and modes [J]; needs Stage::Velocity (the modes' part reads z). The energy monitor
+  // and this balance hold in the vertical plane (with the lateral one the contact's work is not
+  // booked yet).
   double calcStoredEnergy(const SimTK::State& state) const;
 
  private:
-  AttachmentPoint makeEnd(const BodyPoint& end) const;
-  double calcReferenceElongation(int element) const;
+  // A body's chain; empty handles for the motions it does not have.
+  struct Mobilizers {
+    SimTK::MobilizedBody lateral, bounce, yaw, roll, pitch;
+    SimTK::MobilizedBody mass;   // carries the body's mass (its frame at the centre of mass)
+    SimTK::MobilizedBody level;  // the chain without pitch: the mass body's pitch pin's parent
+  };
+  void buildBodies();
+  void buildElements();
+  void buildLateralForces();
+  void buildEnergyMonitor();
+  // An element end moved dy across the track, along `axis`, on the body with or without pitch.
+  AttachmentPoint makeEnd(const BodyPoint& end, double dy, int axis, bool level) const;
+  // The track's profiles, or a level track where it has none.
+  const WheelsetExcitation& getVertical() const;
+  const WheelsetExcitation& getCrossLevel() const;
+  double calcReferenceElongation(int element, int axis) const;
 
   VehicleLayout layout_;
+  TrackExcitation track_;
   SampledControl* control_;
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
-  std::vector<SimTK::MobilizedBody> bodies_;
-  std::vector<SimTK::MobilizedBody> bounce_;
-  std::vector<int> flexible_of_body_;                 // index into beams_ or -1
-  std::vector<const SuspensionForceImpl*> elements_;  // owned by their Force::Custom handles
+  std::vector<Mobilizers> mobilizers_;                                   // per description body
+  std::vector<int> flexible_of_body_;                                    // index into beams_ or -1
+  std::vector<std::vector<const SuspensionForceImpl*>> vertical_parts_;  // per element
+  std::vector<const SuspensionForceImpl*> all_parts_;  // every directed part, element order
+  std::vector<AttachmentPoint> ends_;  // 2e: upper end of element e, 2e + 1: lower end
   std::vector<const SemiActiveDamperImpl*> dampers_;  // owned by their Force::Custom handles
   std::vector<ModalBeamImpl*> beams_;                 // owned by their Force::Custom handles
   const EnergyMonitorImpl* energy_ = nullptr;         // owned by its Force::Custom handle
-  std::vector<SimTK::MobilizedBody> wheelsets_;
+  std::vector<SimTK::MobilizedBody> wheelset_sliders_;  // the bounce sliders (energy bookkeeping)
   SimTK::State default_state_;
 };
 

@@ -18,7 +18,7 @@ void SuspensionForceImpl::realizeTopology(SimTK::State& state) const {
 }
 
 double SuspensionForceImpl::calcElongation(const SimTK::State& state) const {
-  return upper_.calcHeight(state) - lower_.calcHeight(state) - reference_elongation_m_;
+  return upper_.calcPosition(state) - lower_.calcPosition(state) - reference_elongation_m_;
 }
 
 const ElementOutput& SuspensionForceImpl::getOutput(const SimTK::State& state) const {
@@ -28,12 +28,12 @@ const ElementOutput& SuspensionForceImpl::getOutput(const SimTK::State& state) c
 void SuspensionForceImpl::calcForce(const SimTK::State& state,
                                     SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                     SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
-  const double rate = upper_.calcVerticalVelocity(state) - lower_.calcVerticalVelocity(state);
+  const double rate = upper_.calcVelocity(state) - lower_.calcVelocity(state);
   const ElementOutput output = calcOutput(state, calcElongation(state), rate);
   // Written during Stage::Dynamics, read from it on (getOutput, the modal beam).
   SimTK::Value<ElementOutput>::updDowncast(forces_.updCacheEntry(state, output_index_)) = output;
-  upper_.applyVerticalForce(state, output.upper_force_N, body_forces);
-  lower_.applyVerticalForce(state, -output.upper_force_N, body_forces);
+  upper_.applyForce(state, output.upper_force_N, body_forces);
+  lower_.applyForce(state, -output.upper_force_N, body_forces);
 }
 
 SpringDamperImpl::SpringDamperImpl(const SimTK::GeneralForceSubsystem& forces,

@@ -1,6 +1,8 @@
-// Suspension elements as Simbody custom forces. Each acts along the Ground vertical between two
-// attachment points, the thesis's element (section 3.2): elongation dL = z_upper - z_lower minus
-// its value in the reference configuration, positive in tension.
+// Suspension elements as Simbody custom forces. Each acts along one Ground axis (the ends' axis:
+// the vertical for the thesis's elements, section 3.2; x or y for an element's longitudinal and
+// lateral parts in the lateral plane and 3d) between two attachment points: elongation
+// dL = p_upper - p_lower along the axis minus its value in the reference configuration, positive
+// in tension (for the vertical).
 #pragma once
 
 #include <memory>
@@ -17,7 +19,8 @@ namespace railsim {
 struct ElementOutput {
   double elongation_m = 0.0;
   double elongation_rate_m_s = 0.0;
-  double upper_force_N = 0.0;       // on the upper end, up; the lower end gets the opposite
+  double upper_force_N = 0.0;       // on the upper end along the axis (up for the vertical); the
+                                    // lower end gets the opposite
   double dissipated_power_W = 0.0;  // >= 0
 };
 
@@ -29,7 +32,7 @@ class SuspensionForceImpl : public SimTK::Force::Custom::Implementation {
                       AttachmentPoint lower, double reference_elongation_m);
 
   const ElementOutput& getOutput(const SimTK::State& state) const;
-  // dL = z_upper - z_lower minus its reference value; needs Stage::Position.
+  // dL = p_upper - p_lower minus its reference value; needs Stage::Position.
   double calcElongation(const SimTK::State& state) const;
   const AttachmentPoint& getUpper() const { return upper_; }
   const AttachmentPoint& getLower() const { return lower_; }

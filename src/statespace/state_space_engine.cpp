@@ -7,15 +7,17 @@ namespace railsim {
 
 StateSpaceEngine::StateSpaceEngine(const VehicleLayout& layout) : model_(layout) {}
 
-Eigen::MatrixXd StateSpaceEngine::calcStateMatrix() const {
+Eigen::MatrixXd StateSpaceEngine::calcStateMatrix(double) const {
   // A semi-active layout's model has its controlled dampers as inputs; modes need them in A.
   if (!getLayout().isSemiActive()) return model_.getA();
   return StateSpaceModel(getLayout().getVehicle()).getA();
 }
 
-TimeHistory StateSpaceEngine::simulate(const WheelsetExcitation& excitation,
+TimeHistory StateSpaceEngine::simulate(const TrackExcitation& track,
                                        const SimulationOptions& options,
                                        const ControlOptions* control) const {
+  const NoExcitation level;
+  const WheelsetExcitation& excitation = track.vertical ? *track.vertical : level;
   checkSimulationOptions(options, getLayout().getChannels().size());
   TimeHistory history;
   if (getLayout().isSemiActive()) {

@@ -16,9 +16,12 @@ class StateSpaceEngine : public Engine {
   EngineKind getKind() const override { return EngineKind::kStateSpace; }
   const VehicleLayout& getLayout() const override { return model_.getLayout(); }
   const StateSpaceModel& getModel() const { return model_; }
-  TimeHistory simulate(const WheelsetExcitation& excitation, const SimulationOptions& options,
+  using Engine::calcStateMatrix;
+  using Engine::simulate;
+  // The vertical plane: the track's vertical profile (none: a level track).
+  TimeHistory simulate(const TrackExcitation& track, const SimulationOptions& options,
                        const ControlOptions* control) const override;
-  Eigen::MatrixXd calcStateMatrix() const override;
+  Eigen::MatrixXd calcStateMatrix(double speed_m_s) const override;
 
  private:
   StateSpaceModel model_;

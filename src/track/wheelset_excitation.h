@@ -24,3 +24,19 @@ class NoExcitation : public WheelsetExcitation {
 };
 
 }  // namespace railsim
+
+namespace railsim {
+
+// The track under every wheelset (indexed as the layout's getWheelsets(), file order): its
+// vertical profile (z_m, up), its alignment (z_m holds y_a [m], to the left) and its cross-level
+// angle (z_m holds phi_c [rad], right-handed about x), each already delayed by the wheelset's
+// position; a null member is a track without that irregularity. The forward speed enters the
+// wheel-rail contact's creepages (the lateral plane and 3d need it positive and finite).
+struct TrackExcitation {
+  const WheelsetExcitation* vertical = nullptr;
+  const WheelsetExcitation* alignment = nullptr;
+  const WheelsetExcitation* cross_level = nullptr;
+  double speed_m_s = 0.0;
+};
+
+}  // namespace railsim

@@ -33,7 +33,7 @@ TEST_P(SimbodyAgainstStateSpace, EigenvaluesAgree) {
   const StateSpaceModel model(v);
   const NoExcitation track;
   const SimbodyVehicle simbody(v, track);
-  const Eigen::MatrixXd a_simbody = calcSimbodyStateMatrix(simbody, model);
+  const Eigen::MatrixXd a_simbody = calcSimbodyStateMatrix(simbody);
   ASSERT_EQ(a_simbody.rows(), model.getA().rows());
   const Eigen::VectorXcd expected = model.getA().eigenvalues();
   const Eigen::VectorXcd actual = a_simbody.eigenvalues();

@@ -1,0 +1,62 @@
+// The lateral plane's forces on Simbody that are not a suspension element's directed part
+// (suspension_force.h): an anti-roll bar's torque on the relative roll, and the linear
+// wheel-rail contact of one wheelset (statespace/lateral_model.h's law).
+#pragma once
+
+#include "model/wheel_rail_contact.h"
+#include "simbody/simbody_include.h"
+#include "track/wheelset_excitation.h"
+
+namespace railsim {
+
+// An anti-roll bar: a torque -k (phi_upper - phi_lower) about Ground x on the upper body and its
+// reaction on the lower, the relative roll taken from the bodies' rotations (small angles).
+class RollSpringImpl : public SimTK::Force::Custom::Implementation {
+ public:
+  RollSpringImpl(SimTK::MobilizedBody upper, SimTK::MobilizedBody lower, double stiffness_N_m)
+      : upper_(upper), lower_(lower), k_(stiffness_N_m) {}
+  // phi_upper - phi_lower [rad]; needs Stage::Position.
+  double calcRelativeRoll(const SimTK::State& s) const;
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+
+ private:
+  SimTK::MobilizedBody upper_, lower_;
+  double k_;
+};
+
+// The linear contact of one wheelset at speed V, from its lateral displacement relative to the
+// rail's alignment y_w - y_a, its yaw and their rates, applied at the wheelset's centre:
+//   F_y = -2 f22 (y_w'/V - psi_w) - 2 f23 psi_w'/V - k_g (y_w - y_a)
+//   M_z = -2 f11 l0 (l0 psi_w'/V + lambda (y_w - y_a) / r0) + 2 f23 (y_w'/V - psi_w)
+//         - 2 f33 psi_w'/V
+class WheelRailContactImpl : public SimTK::Force::Custom::Implementation {
+ public:
+  // `alignment` (may be null: a straight track) must outlive the force; `index` is the
+  // wheelset's in it.
+  WheelRailContactImpl(SimTK::MobilizedBody wheelset, SimTK::Vec3 reference_G,
+                       const WheelRailContact& contact, const ContactCoefficients& c,
+                       double speed_m_s, const WheelsetExcitation* alignment, int index)
+      : wheelset_(wheelset),
+        reference_G_(reference_G),
+        contact_(contact),
+        c_(c),
+        speed_m_s_(speed_m_s),
+        alignment_(alignment),
+        index_(index) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+ private:
+  SimTK::MobilizedBody wheelset_;
+  SimTK::Vec3 reference_G_;
+  WheelRailContact contact_;
+  ContactCoefficients c_;
+  double speed_m_s_;
+  const WheelsetExcitation* alignment_;
+  int index_;
+};
+
+}  // namespace railsim
