@@ -34,6 +34,7 @@ add_library(railsim_core STATIC
   statespace/state_space_engine.cpp
   statespace/lateral_model.cpp
   statespace/linear_model.cpp
+  statespace/linear_simulator.cpp
   statespace/lateral_simulator.cpp
   analysis/frequency_response.cpp
   analysis/engine_comparison.cpp

@@ -17,6 +17,7 @@ add_executable(railsim_tests
   cli/cli_control_test.cpp
   simbody/simbody_vehicle_test.cpp
   simbody/lateral_simbody_test.cpp
+  simbody/simbody_3d_test.cpp
   simbody/element_law_test.cpp
   track/track_profile_test.cpp
   track/track_spectrum_test.cpp
@@ -35,6 +36,7 @@ add_executable(railsim_tests
   run/sampled_control_test.cpp
   run/element_damper_force_test.cpp
   run/static_loads_test.cpp
+  run/three_dimensional_runs_test.cpp
   run/long_run_invariants_test.cpp
   run/non_finite_run_test.cpp
   simbody/semi_active_damper_test.cpp

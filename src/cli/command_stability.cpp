@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -15,7 +14,7 @@
 #include "cli/table_output.h"
 #include "model/model_loader.h"
 #include "model/number_text.h"
-#include "run/lateral_engine.h"
+#include "run/engine.h"
 #include "statespace/linear_model.h"
 
 namespace railsim {
@@ -111,21 +110,14 @@ int runStabilityCommand(const std::vector<std::string>& words, std::ostream& out
     throw UsageError("--plane: expected lateral or 3d (stability is the lateral motion's), got \"" +
                      plane_name + "\"");
   const Plane plane = parsePlane(plane_name);
-  if (plane == Plane::k3d && kind == EngineKind::kSimbody)
-    throw UsageError("--plane 3d: the Simbody engine has no 3d vehicle yet (issue 20); use "
-                     "--engine statespace");
   const SpeedRange range = args.has("--speeds") ? parseSpeeds(args.get("--speeds")) : SpeedRange();
   const std::string& path = args.positional()[0];
   const VehicleDescription vehicle = loadVehicle(path);
   const WeightTerms weight = getWeightTerms(args);
-  const LinearModel model{VehicleLayout(vehicle, false, plane, weight)};
-  // The lateral plane on either engine; 3d on the linear model of both planes.
-  std::optional<LateralLayout> lateral;
-  std::unique_ptr<LateralEngine> engine;
-  if (plane == Plane::kLateral) engine = makeLateralEngine(kind, lateral.emplace(vehicle, weight));
-  const StateMatrixAtSpeed calc_a = [&](double v) {
-    return engine ? engine->calcStateMatrix(v) : model.calcA(v);
-  };
+  const VehicleLayout layout(vehicle, false, plane, weight);
+  const LinearModel model(layout);  // its contact coefficients and size, for the header
+  const std::unique_ptr<Engine> engine = makeEngine(kind, layout);
+  const StateMatrixAtSpeed calc_a = [&](double v) { return engine->calcStateMatrix(v); };
 
   std::vector<LocusPoint> locus;
   for (int i = 0; i < range.count; ++i) {

@@ -7,18 +7,22 @@
 #include "simbody/lateral_simbody.h"
 #include "simbody/simbody_engine.h"
 #include "statespace/lateral_engine.h"
+#include "statespace/linear_model_engine.h"
 #include "statespace/state_space_engine.h"
 
 namespace railsim {
 
 std::unique_ptr<Engine> makeEngine(EngineKind kind, const VehicleLayout& layout) {
-  // The lateral plane and 3d have their linear model (statespace/linear_model.h) but no engine
-  // behind this interface yet (issue 20).
-  if (layout.getPlane() != Plane::kVertical)
-    throw std::invalid_argument(std::string("the engines run the vertical plane only, not ") +
-                                getPlaneName(layout.getPlane()));
-  if (kind == EngineKind::kSimbody) return std::make_unique<SimbodyEngine>(layout);
-  return std::make_unique<StateSpaceEngine>(layout);
+  switch (kind) {
+    case EngineKind::kSimbody:  // one vehicle for every plane
+      return std::make_unique<SimbodyEngine>(layout);
+    case EngineKind::kStateSpace:
+      // The vertical plane is the thesis's model with its controlled simulator; the others are
+      // the one linear model's, passive.
+      if (layout.getPlane() == Plane::kVertical) return std::make_unique<StateSpaceEngine>(layout);
+      return std::make_unique<LinearModelEngine>(layout);
+  }
+  throw std::logic_error("an engine kind without an engine");
 }
 
 std::unique_ptr<LateralEngine> makeLateralEngine(EngineKind kind, const LateralLayout& layout) {

@@ -117,6 +117,23 @@ TEST_F(CliStabilityTest, TheWeightTermsLowerTheSwayNotTheCriticalSpeed) {
   EXPECT_EQ(findNumber(with.out, "critical speed: "), findNumber(without.out, "critical speed: "));
 }
 
+// stability --plane 3d on the Simbody engine: its 3-D vehicle linearised gives the linear
+// model's least stable mode at every speed and its critical speed.
+TEST_F(CliStabilityTest, ThreeDimensionalVehicleOnBothEngines) {
+  const std::string common = "stability " + model_ + " --plane 3d --speeds 100:300:3";
+  const test::RunResult linear = run(common);
+  const test::RunResult simbody = run(common + " --engine simbody");
+  for (const test::RunResult* r : {&linear, &simbody}) ASSERT_EQ(r->status, 0) << r->err;
+  EXPECT_NE(simbody.out.find("3d (vertical and lateral planes coupled), Simbody"),
+            std::string::npos)
+      << simbody.out;
+  for (const char* row : {"         100.0", "         200.0", "         300.0"})
+    EXPECT_EQ(findNumber(simbody.out, row), findNumber(linear.out, row)) << row;
+  EXPECT_NEAR(findNumber(simbody.out, "critical speed: "), 275.8, 0.05) << simbody.out;
+  EXPECT_EQ(findNumber(simbody.out, "critical speed: "),
+            findNumber(linear.out, "critical speed: "));
+}
+
 // simulate --plane lateral: the lateral channels in the CSV, the same track from the same seed on
 // both engines; a vertical-only file and a controller refused.
 TEST_F(CliStabilityTest, SimulateRecordsTheLateralChannels) {
@@ -180,8 +197,6 @@ TEST_F(CliStabilityTest, BadInputIsOneLineAndWritesNothing) {
       {"stability " + model_ + " --speeds 1:1.05:3", "--speeds: expected V1:V2:N"},
       {"stability " + model_ + " --plane vertical", "--plane: expected lateral or 3d"},
       {"stability " + model_ + " --plane 3D", "--plane: expected lateral or 3d"},
-      {"stability " + model_ + " --plane 3d --engine simbody",
-       "--plane 3d: the Simbody engine has no 3d vehicle yet"},
       {"stability " + test::sourcePath("models/config1.urdf") + " --plane 3d",
        "config1.urdf:8: <link name=\"wheelset_11\">: a wheelset of the lateral model needs its "
        "contact"},

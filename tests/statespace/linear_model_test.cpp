@@ -16,6 +16,7 @@
 #include "model/model_error.h"
 #include "model/model_loader.h"
 #include "statespace/state_space_model.h"
+#include "support/eigenvalues.h"
 #include "support/lateral_vehicles.h"
 #include "support/test_paths.h"
 
@@ -30,27 +31,8 @@ double calcRelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   return (a - b).cwiseAbs().maxCoeff() / std::max(a.cwiseAbs().maxCoeff(), 1e-300);
 }
 
-std::vector<std::complex<double>> calcEigenvalues(const Eigen::MatrixXd& a) {
-  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
-  return {e.data(), e.data() + e.size()};
-}
-
-// The largest distance from an eigenvalue of `a` to its match in `b` (each of `b` used once),
-// relative to the eigenvalue's modulus (or 1 for the near-zero ones).
-double calcEigenvalueMismatch(std::vector<std::complex<double>> a,
-                              std::vector<std::complex<double>> b) {
-  EXPECT_EQ(a.size(), b.size());
-  if (a.size() != b.size()) return INFINITY;
-  double worst = 0.0;
-  for (const std::complex<double>& x : a) {
-    const auto nearest = std::min_element(b.begin(), b.end(), [&](auto p, auto q) {
-      return std::abs(p - x) < std::abs(q - x);
-    });
-    worst = std::max(worst, std::abs(*nearest - x) / std::max(std::abs(x), 1.0));
-    b.erase(nearest);
-  }
-  return worst;
-}
+using test::calcEigenvalueMismatch;
+using test::calcEigenvalues;
 
 VehicleDescription loadModel(const std::string& name) {
   return loadVehicle(test::sourcePath("models/" + name));

@@ -4,6 +4,8 @@
 // stiffness are off, as the closed forms assume.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <string>
 
 #include "model/model_loader.h"
@@ -144,6 +146,68 @@ inline VehicleDescription makeBodyOnTwoPairs(const BodyOnTwoPairs& p) {
             "\" xyz=\"0 0 " + spring_z + "\"/></rail:spring_damper>\n";
   }
   return loadVehicleFromString(text + "</robot>\n", "body_on_two_pairs.urdf");
+}
+
+// Replaces the model text's element block that opens with `opening` (up to its closing tag
+// </tag>) by `replacement`; fails the test if it is not there.
+inline std::string replaceElement(std::string text, const std::string& opening,
+                                  const std::string& tag, const std::string& replacement) {
+  const size_t at = text.find(opening);
+  EXPECT_NE(at, std::string::npos) << opening;
+  if (at == std::string::npos) return text;
+  const std::string closing = "</" + tag + ">";
+  const size_t end = text.find(closing, at) + closing.size();
+  return text.replace(at, end - at, replacement);
+}
+
+// One side of the Manchester vehicle's front secondary, at y from the centre plane.
+inline std::string formatSecondarySide(const std::string& tag, const std::string& name,
+                                       const std::string& values, double y) {
+  const std::string dy = formatNumber(y);
+  return "<" + tag + " name=\"" + name + "\" " + values +
+         "><rail:upper link=\"carbody\" xyz=\"-9.5 " + dy +
+         " 1.0\"/><rail:lower link=\"bogie_1\" xyz=\"0 " + dy + " 1.0\"/></" + tag + ">\n";
+}
+
+// The Manchester vehicle made asymmetric (issue 20): its carbody's centre of mass 0.05 m to the
+// left, the front secondary's left side 30 % stiffer and its right side 30 % softer than the
+// pair's mean; with `air_springs`, on air springs (makeManchesterOnAirSpringsText) whose front
+// right one has failed instead (its bag deflated: a stiffer main spring, a softer upper spring,
+// little damping; our choice of values).
+inline VehicleDescription makeAsymmetricManchester(bool air_springs) {
+  std::string text = air_springs ? makeManchesterOnAirSpringsText() : readManchesterText();
+  const std::string centre = "<origin xyz=\"0 0 2.0\"/><mass value=\"32000\"/>";
+  const size_t at = text.find(centre);
+  EXPECT_NE(at, std::string::npos);
+  if (at == std::string::npos) return {};
+  text.replace(at, centre.size(), "<origin xyz=\"0 0.05 2.0\"/><mass value=\"32000\"/>");
+  const std::string lateral =
+      "lateral_stiffness=\"160000\" lateral_damping=\"16000\" longitudinal_stiffness=\"160000\"";
+  if (!air_springs) {
+    const std::string tag = "rail:spring_damper";
+    return loadVehicleFromString(
+        replaceElement(
+            text, "<rail:spring_damper name=\"secondary_1\"", tag,
+            formatSecondarySide(tag, "secondary_1_left",
+                                "stiffness=\"559000\" damping=\"20000\" " + lateral, 1.0) +
+                formatSecondarySide(tag, "secondary_1_right",
+                                    "stiffness=\"301000\" damping=\"20000\" " + lateral, -1.0)),
+        "asymmetric.urdf");
+  }
+  const std::string tag = "rail:nishimura_air_spring";
+  return loadVehicleFromString(
+      replaceElement(text, "<rail:nishimura_air_spring name=\"secondary_1\"", tag,
+                     formatSecondarySide(tag, "secondary_1_left",
+                                         "stiffness=\"33700\" upper_stiffness=\"1370000\" "
+                                         "lower_stiffness=\"575400\" damping=\"29400\" " +
+                                             lateral,
+                                         1.0) +
+                         formatSecondarySide(tag, "secondary_1_right",
+                                             "stiffness=\"400000\" upper_stiffness=\"800000\" "
+                                             "lower_stiffness=\"575400\" damping=\"2000\" " +
+                                                 lateral,
+                                             -1.0)),
+      "failed_air_spring.urdf");
 }
 
 }  // namespace railsim::test

@@ -1,0 +1,30 @@
+// Passive runs of the linear model of any planes (linear_model.h) with the exact discretisation
+// of state_space_simulator.h: over each step the inputs u = {x_C'; x_C; y_a} are the cubic
+// Hermite interpolants of the track's values and rates (the wheelsets' bounce from the vertical
+// profile, their roll from the cross-level, the alignment), and v_{k+1} = e^{A h} v_k + Gamma w.
+// The channels are one linear map of [v; u; h u'] (calcLinearOutputMap).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "run/simulation_options.h"
+#include "run/time_history.h"
+#include "statespace/linear_model.h"
+#include "track/wheelset_excitation.h"
+
+namespace railsim {
+
+// The layout's channels after time_s as rows over q = [v; u; h u'] at speed V (h the step):
+// inputs, coordinates, accelerations (A v + B u), support points (the ends' vertical rows), each
+// element's vertical force on its upper end and its passive damper's part, the alignments.
+// Throws std::invalid_argument for a semi-active layout (its dampers' channels are the controlled
+// engine's).
+Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, double step_s);
+
+// From rest (v = 0) over options.duration_s, one sample per output interval, at the track's
+// speed. Throws std::invalid_argument for bad options or a semi-active layout, SimulationError
+// for a run that goes non-finite (above the critical speed the motion grows without bound).
+TimeHistory simulateLinearModel(const LinearModel& model, const TrackExcitation& track,
+                                const SimulationOptions& options);
+
+}  // namespace railsim

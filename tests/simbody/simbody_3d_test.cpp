@@ -1,0 +1,100 @@
+// The coupled 3-D vehicle on Simbody (issue 20, item 3): for a vehicle symmetric about the
+// track's centre line the planes decouple, so the 3-D eigenvalues are the vertical plane's and
+// the lateral plane's together; for an asymmetric one (centre of mass off the centre line, left
+// and right stiffness different, one air spring failed) they couple, and the Simbody vehicle's
+// linearisation agrees with the linear model's eigenvalue by eigenvalue.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "model/model_loader.h"
+#include "simbody/simbody_linearization.h"
+#include "simbody/simbody_vehicle.h"
+#include "statespace/linear_model.h"
+#include "support/eigenvalues.h"
+#include "support/lateral_vehicles.h"
+
+namespace railsim {
+namespace {
+
+using test::calcEigenvalueMismatch;
+using test::calcEigenvalues;
+
+std::vector<std::complex<double>> calcSimbodyEigenvalues(const VehicleDescription& v, Plane plane,
+                                                         double speed_m_s,
+                                                         WeightTerms terms = WeightTerms::kRoll) {
+  TrackExcitation straight;
+  straight.speed_m_s = speed_m_s;
+  const VehicleLayout layout(v, false, plane, terms);
+  return calcEigenvalues(calcSimbodyStateMatrix(SimbodyVehicle(layout, straight)));
+}
+
+std::vector<std::complex<double>> calcLinearEigenvalues(const VehicleDescription& v, Plane plane,
+                                                        double speed_m_s,
+                                                        WeightTerms terms = WeightTerms::kRoll) {
+  return calcEigenvalues(LinearModel(VehicleLayout(v, false, plane, terms)).calcA(speed_m_s));
+}
+
+struct Named {
+  const char* name;
+  VehicleDescription vehicle;
+};
+
+std::vector<Named> getSymmetricVehicles() {
+  return {{"Manchester", loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf"))},
+          {"Manchester on air springs",
+           loadVehicleFromString(test::makeManchesterOnAirSpringsText(), "air.urdf")}};
+}
+
+TEST(Simbody3dTest, SymmetricVehiclesDecoupleIntoThePlanes) {
+  for (const Named& v : getSymmetricVehicles())
+    for (double speed : {10.0, 50.0}) {
+      std::vector<std::complex<double>> planes =
+          calcSimbodyEigenvalues(v.vehicle, Plane::kVertical, speed);
+      for (const auto& e : calcSimbodyEigenvalues(v.vehicle, Plane::kLateral, speed))
+        planes.push_back(e);
+      EXPECT_LT(
+          calcEigenvalueMismatch(calcSimbodyEigenvalues(v.vehicle, Plane::k3d, speed), planes),
+          1e-9)
+          << v.name << " at " << speed << " m/s";
+    }
+}
+
+// The carbody's bounce-roll stiffness: zero when the vehicle is symmetric.
+double getCarbodyBounceRoll(const VehicleDescription& v) {
+  const LinearModel model(VehicleLayout(v, false, Plane::k3d));
+  const VehicleLayout& layout = model.getLayout();
+  int z = -1, roll = -1;
+  for (int c = 0; c < layout.getNumFree(); ++c) {
+    const std::string& name = layout.getFreeCoordinates()[c].name;
+    if (name == "carbody.z") z = layout.getNumConstrained() + c;
+    if (name == "carbody.roll") roll = layout.getNumConstrained() + c;
+  }
+  EXPECT_GE(z, 0);
+  EXPECT_GE(roll, 0);
+  return z < 0 || roll < 0 ? 0.0 : model.getStiffnessMatrix()(z, roll);
+}
+
+TEST(Simbody3dTest, BothEnginesAgreeOnSymmetricAndAsymmetricVehicles) {
+  std::vector<Named> vehicles = getSymmetricVehicles();
+  vehicles.push_back({"asymmetric Manchester", test::makeAsymmetricManchester(false)});
+  vehicles.push_back({"Manchester with a failed air spring", test::makeAsymmetricManchester(true)});
+  // The asymmetric ones couple the planes: K_z,phi = sum_i k_i (y_i - e) over the carbody's
+  // secondary springs at y_i, e = 0.05 m the centre of mass's offset (an air spring's k + k_U).
+  EXPECT_EQ(getCarbodyBounceRoll(vehicles[0].vehicle), 0.0);
+  const double springs = 559000.0 * 0.95 - 301000.0 * 1.05 - 860000.0 * 0.05;
+  EXPECT_NEAR(getCarbodyBounceRoll(vehicles[2].vehicle), springs, 1e-9 * 559000.0);
+  const double air = 1403700.0 * 0.95 - 1200000.0 * 1.05 - 2807400.0 * 0.05;
+  EXPECT_NEAR(getCarbodyBounceRoll(vehicles[3].vehicle), air, 1e-9 * 1403700.0);
+  for (const Named& v : vehicles)
+    for (WeightTerms terms : {WeightTerms::kRoll, WeightTerms::kAll, WeightTerms::kNone})
+      for (double speed : {10.0, 50.0})
+        EXPECT_LT(
+            calcEigenvalueMismatch(calcSimbodyEigenvalues(v.vehicle, Plane::k3d, speed, terms),
+                                   calcLinearEigenvalues(v.vehicle, Plane::k3d, speed, terms)),
+            1e-6)
+            << v.name << ", weight terms " << getWeightTermsName(terms) << ", " << speed << " m/s";
+}
+
+}  // namespace
+}  // namespace railsim
