@@ -16,7 +16,6 @@ add_library(railsim_core STATIC
   track/measured_profile.cpp
   track/track_input.cpp
   run/vehicle_layout.cpp
-  run/lateral_layout.cpp
   run/plane.cpp
   run/element_components.cpp
   run/static_loads.cpp
@@ -32,10 +31,8 @@ add_library(railsim_core STATIC
   statespace/state_space_simulator.cpp
   statespace/controlled_simulator.cpp
   statespace/state_space_engine.cpp
-  statespace/lateral_model.cpp
   statespace/linear_model.cpp
   statespace/linear_simulator.cpp
-  statespace/lateral_simulator.cpp
   analysis/frequency_response.cpp
   analysis/engine_comparison.cpp
   analysis/real_fft.cpp
@@ -70,7 +67,6 @@ add_library(railsim_simbody STATIC
   simbody/simbody_linearization.cpp
   simbody/simbody_simulator.cpp
   simbody/simbody_engine.cpp
-  simbody/lateral_simbody.cpp
 )
 target_link_libraries(railsim_simbody PUBLIC railsim_core ${Simbody_LIBRARIES})
 

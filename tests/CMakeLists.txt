@@ -10,13 +10,13 @@ add_executable(railsim_tests
   model/comfort_point_loader_test.cpp
   model/bump_stop_test.cpp
   statespace/state_space_model_test.cpp
-  statespace/lateral_model_test.cpp
+  statespace/linear_model_lateral_test.cpp
   statespace/linear_model_test.cpp
   analysis/modal_analysis_test.cpp
   cli/cli_test.cpp
   cli/cli_control_test.cpp
   simbody/simbody_vehicle_test.cpp
-  simbody/lateral_simbody_test.cpp
+  simbody/simbody_lateral_test.cpp
   simbody/simbody_3d_test.cpp
   simbody/element_law_test.cpp
   track/track_profile_test.cpp

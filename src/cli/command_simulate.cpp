@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -20,9 +21,10 @@
 #include "model/model_error.h"
 #include "model/model_loader.h"
 #include "run/engine.h"
-#include "run/lateral_engine.h"
+#include "run/plane.h"
 #include "run/time_history.h"
 #include "study/run_naming.h"
+#include "track/track_profile.h"
 #include "track/track_spectrum.h"
 
 namespace railsim {
@@ -89,69 +91,118 @@ void writeHistories(const std::vector<TimeHistory>& histories,
   }
 }
 
-// --plane lateral: the passive lateral plane on ERRI B176 alignment and cross-level (issue 13).
-int simulateLateral(const Arguments& args, EngineKind engine, const SimulationOptions& options,
-                    const std::vector<double>& speeds, const std::vector<std::string>& csv_paths,
-                    const std::vector<std::string>& mat_paths, std::ostream& out) {
-  for (const char* option : kControlOptions)
-    if (args.has(option))
-      throw UsageError(std::string(option) + ": the lateral plane runs passive (no controller)");
-  for (const char* option : {"--modes", "--substeps", "--max-wall", "--lead-in", "--track-scale",
-                             "--wavelength", "--amplitude", "--height", "--ramp"})
-    if (args.has(option))
-      throw UsageError(std::string(option) +
-                       ": not an option of the lateral plane (its track is ERRI B176's alignment "
-                       "and cross-level, --track ore-b176-low|ore-b176-high, --seed, --band)");
-  const std::string& path = args.positional()[0];
-  const VehicleDescription vehicle = loadVehicle(path);
-  const WeightTerms weight = getWeightTerms(args);
-  const LateralLayout layout(vehicle, weight);
-  const std::unique_ptr<LateralEngine> runner = makeLateralEngine(engine, layout);
-  try {
-    checkSimulationOptions(options, layout.getChannelNames().size());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--duration, --dt, --accuracy: ") + e.what());
-  }
-  const std::string name = args.get("--track", "ore-b176-low");
+// The lateral track of --plane lateral (--track) or 3d (--lateral-track; "none": straight and
+// level): ERRI B176's alignment and cross-level, synthesized once from the seed and repeating with
+// its period, the whole vehicle on it from the start. In 3d its streams are the seed's third and
+// fourth, so that it is independent of a random vertical profile drawn from the seed's first.
+struct LateralTrackInput {
+  std::string name;
+  std::shared_ptr<const TrackProfile> alignment, cross_level;  // null for "none"
+};
+
+LateralTrackInput makeLateralTrack(const Arguments& args, Plane plane) {
+  const char* option = plane == Plane::kLateral ? "--track" : "--lateral-track";
+  LateralTrackInput input{args.get(option, "ore-b176-low"), nullptr, nullptr};
+  if (plane == Plane::k3d && input.name == "none") return input;
   const LateralTrackSpectrum* spectrum = nullptr;
   try {
-    spectrum = &findLateralTrackSpectrum(name);
+    spectrum = &findLateralTrackSpectrum(input.name);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--track: ") + e.what());
+    throw UsageError(std::string(option) + ": " + e.what() +
+                     (plane == Plane::k3d ? " (or none)" : ""));
   }
-  // Synthesized once from the seed, repeating with its period (as a vertical random track), the
-  // whole vehicle on it from the start.
-  const ProfileSynthesis synthesis = getProfileSynthesis(args);
+  ProfileSynthesis synthesis = getProfileSynthesis(args);
+  if (plane == Plane::k3d) synthesis.seed += 2000006u;
   const LateralTrack track = synthesizeLateralTrack(*spectrum, synthesis);
   const auto wrap = [&](const TabulatedProfile& table) {
     auto source = std::make_shared<TabulatedProfile>(table);
     const double start = source->getStart(), period = source->getEnd() - start;
     return std::make_shared<PeriodicProfile>(std::move(source), start, period);
   };
-  const std::shared_ptr<const TrackProfile> alignment = wrap(track.alignment);
-  const std::shared_ptr<const TrackProfile> cross_level = wrap(track.cross_level);
+  input.alignment = wrap(track.alignment);
+  input.cross_level = wrap(track.cross_level);
+  return input;
+}
+
+// --plane lateral|3d: passive runs of the lateral plane (on ERRI B176's alignment and
+// cross-level) or of the coupled 3-D vehicle (the vertical plane's track and the lateral one).
+int simulatePlanes(const Arguments& args, Plane plane, EngineKind engine,
+                   const SimulationOptions& options, const std::vector<double>& speeds,
+                   const std::vector<std::string>& csv_paths,
+                   const std::vector<std::string>& mat_paths, std::ostream& out) {
+  const std::string plane_name = getPlaneName(plane);
+  for (const char* option : kControlOptions)
+    if (args.has(option))
+      throw UsageError(std::string(option) + ": the " + plane_name +
+                       " plane runs passive (no controller yet)");
+  if (plane == Plane::kLateral) {
+    for (const char* option :
+         {"--modes", "--substeps", "--max-wall", "--lead-in", "--track-scale", "--wavelength",
+          "--amplitude", "--height", "--ramp", "--lateral-track"})
+      if (args.has(option))
+        throw UsageError(std::string(option) +
+                         ": not an option of the lateral plane (its track is ERRI B176's "
+                         "alignment and cross-level, --track ore-b176-low|ore-b176-high, --seed, "
+                         "--band)");
+  }
+  LoadOptions load;
+  load.bending_modes = plane == Plane::k3d ? args.getInt("--modes", 0, 1, 10) : 0;
+  const std::string& path = args.positional()[0];
+  const VehicleDescription vehicle = loadVehicle(path, load);
+  const WeightTerms weight = getWeightTerms(args);
+  const VehicleLayout layout(vehicle, false, plane, weight);
+  const std::unique_ptr<Engine> runner = makeEngine(engine, layout);
+  try {
+    checkSimulationOptions(options, layout.getChannels().size());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--duration, --dt, --accuracy: ") + e.what());
+  }
+  const LateralTrackInput lateral = makeLateralTrack(args, plane);
+  std::optional<TrackInput> vertical;
+  if (plane == Plane::k3d) {
+    vertical = makeTrackInput(args, vehicle);
+    for (double speed : speeds) try {
+        checkTrackCovers(*vertical, speed, options.duration_s);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--track: ") + e.what());
+      }
+  }
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   const double front_start =
       offsets.empty() ? 0.0 : *std::max_element(offsets.begin(), offsets.end());
+  const NoExcitation level;
   std::vector<TimeHistory> histories;
   for (double speed : speeds) {
-    const ProfileExcitation a(alignment, speed, offsets, front_start);
-    const ProfileExcitation c(cross_level, speed, offsets, front_start);
-    histories.push_back(runner->simulate(speed, LateralExcitation{a, c}, options));
-    histories.back().notes = {"railsim simulate " + path,
-                              "plane=lateral",
-                              std::string("weight_terms=") + getWeightTermsName(weight),
-                              std::string("engine=") + getEngineName(engine),
-                              "speed_km_h=" + formatNumber(speed * 3.6),
-                              "track=" + name + " alignment and cross-level",
-                              "seed=" + std::to_string(synthesis.seed)};
+    std::optional<ProfileExcitation> z, a, c;
+    TrackExcitation track;
+    track.speed_m_s = speed;
+    if (vertical) {
+      track.vertical = &z.emplace(vertical->profile, speed, offsets, vertical->front_start_m);
+    }
+    if (lateral.alignment) {
+      track.alignment = &a.emplace(lateral.alignment, speed, offsets, front_start);
+      track.cross_level = &c.emplace(lateral.cross_level, speed, offsets, front_start);
+    }
+    histories.push_back(runner->simulate(track, options));
+    std::vector<std::string>& notes = histories.back().notes;
+    notes = {"railsim simulate " + path, "plane=" + plane_name,
+             std::string("weight_terms=") + getWeightTermsName(weight),
+             std::string("engine=") + getEngineName(engine),
+             "speed_km_h=" + formatNumber(speed * 3.6)};
+    if (vertical) notes.push_back("track=" + args.get("--track", "harmonic") + " (vertical)");
+    notes.push_back(lateral.alignment
+                        ? "lateral_track=" + lateral.name + " alignment and cross-level"
+                        : "lateral_track=none (straight and level)");
+    notes.push_back("seed=" + args.get("--seed", "1"));
     if (engine == EngineKind::kSimbody)
-      histories.back().notes.push_back("accuracy=" + formatNumber(options.accuracy));
+      notes.push_back("accuracy=" + formatNumber(options.accuracy));
   }
   for (size_t i = 0; i < speeds.size(); ++i) {
-    out << "railsim simulate " << path << ": lateral plane, " << getEngineName(engine)
-        << " engine, " << formatNumber(speeds[i] * 3.6) << " km/h, " << histories[i].getNumSamples()
-        << " samples over " << options.duration_s << " s\n";
+    out << "railsim simulate " << path << ": "
+        << (plane == Plane::k3d ? "3d (vertical and lateral planes coupled)" : "lateral plane")
+        << ", " << getEngineName(engine) << " engine, " << formatNumber(speeds[i] * 3.6)
+        << " km/h, " << histories[i].getNumSamples() << " samples over " << options.duration_s
+        << " s\n";
     for (const std::string& note : histories[i].notes)
       if (note.rfind("railsim", 0) != 0) out << "  " << note << "\n";
     out << "\n";
@@ -165,9 +216,9 @@ int simulateLateral(const Arguments& args, EngineKind engine, const SimulationOp
 }  // namespace
 
 int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out) {
-  std::set<std::string> known = {"--engine", "--duration", "--dt",          "--accuracy",
-                                 "--modes",  "--csv",      "--substeps",    "--max-wall",
-                                 "--mat",    "--plane",    "--weight-terms"};
+  std::set<std::string> known = {"--engine", "--duration", "--dt",           "--accuracy",
+                                 "--modes",  "--csv",      "--substeps",     "--max-wall",
+                                 "--mat",    "--plane",    "--weight-terms", "--lateral-track"};
   known.insert(std::begin(kNamedTrackOptions), std::end(kNamedTrackOptions));
   known.insert(std::begin(kRunTrackOptions), std::end(kRunTrackOptions));
   known.insert(std::begin(kControlOptions), std::end(kControlOptions));
@@ -184,15 +235,21 @@ int runSimulateCommand(const std::vector<std::string>& words, std::ostream& out)
   const TableOutput output(args);
   const std::vector<std::string> csv_paths = planFiles(output.getCsvPath(), speeds);
   const std::vector<std::string> mat_paths = planFiles(output.getMatPath(), speeds);
-  const std::string plane = args.get("--plane", "vertical");
-  if (plane == "lateral")
-    return simulateLateral(args, engine, options, speeds, csv_paths, mat_paths, out);
-  if (plane != "vertical")
-    throw UsageError("--plane: expected vertical or lateral, got \"" + plane + "\"");
+  const std::string plane_name = args.get("--plane", "vertical");
+  Plane plane = Plane::kVertical;
+  try {
+    plane = parsePlane(plane_name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--plane: ") + e.what());
+  }
+  if (plane != Plane::kVertical)
+    return simulatePlanes(args, plane, engine, options, speeds, csv_paths, mat_paths, out);
   if (args.has("--weight-terms"))
     throw UsageError(
         "--weight-terms: the vertical plane's engines are the thesis's model, "
-        "without them (an option of --plane lateral)");
+        "without them (an option of --plane lateral and 3d)");
+  if (args.has("--lateral-track"))
+    throw UsageError("--lateral-track: an option of --plane 3d (the vertical plane has none)");
   LoadOptions load;
   load.bending_modes = args.getInt("--modes", 0, 1, 10);
   const std::string& path = args.positional()[0];

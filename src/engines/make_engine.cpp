@@ -3,10 +3,7 @@
 #include <string>
 
 #include "run/engine.h"
-#include "run/lateral_engine.h"
-#include "simbody/lateral_simbody.h"
 #include "simbody/simbody_engine.h"
-#include "statespace/lateral_engine.h"
 #include "statespace/linear_model_engine.h"
 #include "statespace/state_space_engine.h"
 
@@ -23,11 +20,6 @@ std::unique_ptr<Engine> makeEngine(EngineKind kind, const VehicleLayout& layout)
       return std::make_unique<LinearModelEngine>(layout);
   }
   throw std::logic_error("an engine kind without an engine");
-}
-
-std::unique_ptr<LateralEngine> makeLateralEngine(EngineKind kind, const LateralLayout& layout) {
-  if (kind == EngineKind::kSimbody) return std::make_unique<LateralSimbodyEngine>(layout);
-  return std::make_unique<LateralStateSpaceEngine>(layout);
 }
 
 }  // namespace railsim

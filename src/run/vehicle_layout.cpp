@@ -1,6 +1,7 @@
 #include "run/vehicle_layout.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "model/element_law.h"
@@ -395,6 +396,12 @@ void VehicleLayout::buildChannels() {
     for (size_t w = 0; w < wheelsets_.size(); ++w)
       add(vehicle_.bodies[wheelsets_[w]].name + ".alignment", "m", ChannelKind::kWheelsetAlignment,
           static_cast<int>(w));
+}
+
+void requireLateralSpeed(double speed_m_s) {
+  if (!(speed_m_s > 0.0) || !std::isfinite(speed_m_s))
+    throw std::invalid_argument("the lateral model needs a positive speed, got " +
+                                std::to_string(speed_m_s) + " m/s");
 }
 
 std::vector<std::string> VehicleLayout::getChannelNames() const {

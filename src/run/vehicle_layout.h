@@ -230,4 +230,8 @@ class VehicleLayout {
   std::vector<Channel> channels_;
 };
 
+// Throws std::invalid_argument unless speed_m_s is positive and finite (the contact's creepages
+// divide by it: the lateral plane and 3d).
+void requireLateralSpeed(double speed_m_s);
+
 }  // namespace railsim

@@ -1,6 +1,6 @@
 // The lateral plane's forces on Simbody that are not a suspension element's directed part
 // (suspension_force.h): an anti-roll bar's torque on the relative roll, and the linear
-// wheel-rail contact of one wheelset (statespace/lateral_model.h's law).
+// wheel-rail contact of one wheelset (statespace/linear_model.h states the law).
 #pragma once
 
 #include "model/wheel_rail_contact.h"

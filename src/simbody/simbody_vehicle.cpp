@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "model/free_free_beam.h"
-#include "run/lateral_layout.h"
 #include "simbody/lateral_forces.h"
 
 namespace railsim {

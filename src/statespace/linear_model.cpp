@@ -4,7 +4,6 @@
 #include <string>
 
 #include "run/element_components.h"
-#include "run/lateral_layout.h"
 #include "statespace/modal_matrices.h"
 #include "statespace/second_order.h"
 
@@ -133,7 +132,7 @@ void LinearModel::assembleContact() {
                           c.gravitational_stiffness_N_m * outer(y, y) + rolling * outer(yaw, y) +
                           2 * c.f23_N_m * outer(yaw, yaw);
     // The alignment y_a acts where y_w does in the gravitational and rolling-radius terms
-    // (lateral_model.h).
+    // (linear_model.h).
     q_a_.col(static_cast<Eigen::Index>(contacts_.size()) - 1) =
         (c.gravitational_stiffness_N_m * y + rolling * yaw).transpose();
   }

@@ -2,8 +2,15 @@
 // its bodies' motions give M, its elements' linear components K and C, their internal states
 // (the air springs') Q_y, N1, N2, N3, the weight forces (run/static_loads.h) their levers'
 // stiffness K += f Z roll^T roll (and pitch^T pitch with WeightTerms::kAll), and in the lateral
-// plane the wheelsets' contact C_c / V and K_c (Wickens' linear wheelset, as
-// statespace/lateral_model.h states it, each wheelset at its wheels' static loads):
+// plane the wheelsets' contact C_c / V and K_c (Wickens' linear wheelset with conical wheels,
+// each wheelset at its wheels' static loads; per wheel f11, f22, f23, f33, rows y_w and psi_w):
+//   F_y = -2 f22 (y_w'/V - psi_w) - 2 f23 psi_w'/V - k_g (y_w - y_a)
+//   M_z = -2 f11 l0 (l0 psi_w'/V + lambda (y_w - y_a) / r0) + 2 f23 (y_w'/V - psi_w)
+//         - 2 f33 psi_w'/V
+// (the spin terms f23, f33 are zero unless the wheelset's spin is on; the alignment y_a replaces
+// y_w by y_w - y_a in the gravitational and rolling-radius terms, the lateral creepage being
+// relative to the rail and its tangent, where y_a' cancels; the cross-level angle phi_c is the
+// wheelset's imposed roll, which the elements attached to it feel through their rows):
 //
 //   M x'' + (C + C_c / V) x' + (K + K_c) x = Q_y y + Q_u u_F + Q_a y_a
 //   N1 y' + N2 x + N3 y = 0
@@ -13,8 +20,8 @@
 // track); y_a the track's alignment under each wheelset (the lateral plane; a column per
 // wheelset of getWheelsets()); u_F the force of each semi-active damper of the run on its
 // element's upper end along the element's vertical direction. In the vertical plane this is the
-// thesis's model (statespace/state_space_model.h) and in the lateral plane issue 13's
-// (statespace/lateral_model.h); in 3d both at once, which for a vehicle symmetric about its
+// thesis's model (statespace/state_space_model.h) and in the lateral plane issue 13's; in 3d
+// both at once, which for a vehicle symmetric about its
 // centre plane fall apart into the two.
 #pragma once
 

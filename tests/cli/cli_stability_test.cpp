@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "io/mat_file.h"
@@ -134,6 +135,62 @@ TEST_F(CliStabilityTest, ThreeDimensionalVehicleOnBothEngines) {
             findNumber(linear.out, "critical speed: "));
 }
 
+// simulate --plane 3d: on a symmetric vehicle the state-space engine's 3-D run has the vertical
+// plane's run in its vertical channels (the same --track and --seed) and, with --lateral-track
+// none, no lateral motion; the Simbody engine runs it too, with the same channels; bad input is
+// one line and writes nothing.
+TEST_F(CliStabilityTest, SimulateRunsTheCoupledVehicle) {
+  const fs::path both = dir_ / "both.csv", vertical = dir_ / "vertical.csv",
+                 simbody = dir_ / "simbody.csv";
+  const std::string track = " --speed 120 --duration 0.5 --track ore-b176-low --seed 7";
+  const test::RunResult r3 = run("simulate " + model_ + " --plane 3d --lateral-track none" + track +
+                                 " --csv " + both.string());
+  const test::RunResult rv = run("simulate " + model_ + track + " --csv " + vertical.string());
+  const test::RunResult rs = run("simulate " + model_ + " --plane 3d --engine simbody" + track +
+                                 " --csv " + simbody.string());
+  for (const test::RunResult* r : {&r3, &rv, &rs}) ASSERT_EQ(r->status, 0) << r->err;
+  EXPECT_NE(r3.out.find("lateral_track=none"), std::string::npos) << r3.out;
+  const MatTable t3 = parseCsvTable(test::readText(both.string()), both.string());
+  const MatTable tv = parseCsvTable(test::readText(vertical.string()), vertical.string());
+  const MatTable ts = parseCsvTable(test::readText(simbody.string()), simbody.string());
+  ASSERT_EQ(t3.columns.size(), ts.columns.size());
+  for (size_t c = 0; c < t3.columns.size(); ++c) EXPECT_EQ(t3.columns[c].name, ts.columns[c].name);
+  std::map<std::string, const std::vector<double>*> in_vertical;
+  for (const auto& column : tv.columns) in_vertical[column.name] = &column.values;
+  int shared = 0;
+  for (const auto& column : t3.columns) {
+    double peak = 0.0, worst = 0.0;
+    const auto found = in_vertical.find(column.name);
+    for (size_t k = 0; k < column.values.size(); ++k) {
+      const double expected = found == in_vertical.end() ? 0.0 : (*found->second)[k];
+      peak = std::max(peak, std::abs(expected));
+      worst = std::max(worst, std::abs(column.values[k] - expected));
+    }
+    shared += found != in_vertical.end();
+    EXPECT_LE(worst, 1e-9 * peak + 1e-300) << column.name;  // the CSV's 10 digits
+  }
+  EXPECT_EQ(shared, static_cast<int>(tv.columns.size()));
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {" --plane 3d --lateral-track bumpy", "--lateral-track: "},
+           {" --plane 3d --controller skyhook", "runs passive"},
+           {" --plane lateral --lateral-track none", "--lateral-track: not an option"},
+           {" --lateral-track none", "--lateral-track: an option of --plane 3d"},
+           {" --plane 2d", "--plane: "}}) {
+    const fs::path never = dir_ / "never3d.csv";
+    const test::RunResult r = run("simulate " + model_ + args + " --csv " + never.string());
+    EXPECT_EQ(r.status, 2) << args;
+    // The first line says what is wrong (the usage follows).
+    EXPECT_NE(r.err.substr(0, r.err.find('\n')).find(message), std::string::npos)
+        << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(never)) << args;
+  }
+  const test::RunResult config1 =
+      run("simulate " + test::sourcePath("models/config1.urdf") + " --plane 3d");
+  EXPECT_EQ(config1.status, 2);
+  EXPECT_NE(config1.err.find("config1.urdf:8: <link name=\"wheelset_11\">"), std::string::npos)
+      << config1.err;
+}
+
 // simulate --plane lateral: the lateral channels in the CSV, the same track from the same seed on
 // both engines; a vertical-only file and a controller refused.
 TEST_F(CliStabilityTest, SimulateRecordsTheLateralChannels) {
@@ -146,8 +203,9 @@ TEST_F(CliStabilityTest, SimulateRecordsTheLateralChannels) {
   const MatTable ta = parseCsvTable(test::readText(a.string()), a.string());
   const MatTable tb = parseCsvTable(test::readText(b.string()), b.string());
   ASSERT_EQ(ta.columns.size(), 1u + 2 * 17 + 2 * 4);
-  EXPECT_EQ(ta.columns[1].name, "wheelset_11.y");
-  EXPECT_EQ(ta.columns.back().name, "wheelset_22.cross_level");
+  EXPECT_EQ(ta.columns[1].name, "wheelset_11.cross_level");  // the inputs, then the coordinates
+  EXPECT_EQ(ta.columns[5].name, "wheelset_11.y");
+  EXPECT_EQ(ta.columns.back().name, "wheelset_22.alignment");
   ASSERT_EQ(ta.columns.size(), tb.columns.size());
   for (size_t c = 1; c < ta.columns.size(); ++c) {
     double peak = 0.0, worst = 0.0;

@@ -1,10 +1,10 @@
 // The linear model of any plane (issue 20): in the vertical plane it is the thesis's model
 // (StateSpaceModel, assembled separately), and in 3d the union of the vertical and the lateral
 // plane for a vehicle symmetric about its centre plane; an asymmetric vehicle couples bounce and
-// roll as the closed form of a body on two unequal springs says. (Its lateral plane is
-// LateralStateSpaceModel since issue 20, which the closed forms of lateral_model_test.cpp and
-// Simbody's lateral engine check; before the hand-assembled lateral model was replaced by it,
-// the two agreed to 1e-14 in A on five vehicles.)
+// roll as the closed form of a body on two unequal springs says. (Its lateral plane is checked by
+// the closed forms of linear_model_lateral_test.cpp and by the Simbody vehicle's lateral plane;
+// before the hand-assembled lateral model of issue 13 was retired, the two agreed to 1e-14 in A
+// on five vehicles.)
 #include "statespace/linear_model.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,7 @@
-// The lateral plane on both engines: Simbody's numerically linearised A(V) against the
-// hand-assembled one, eigenvalue by eigenvalue, on the closed-form vehicles and on the shipped
-// Manchester benchmark vehicle (heights, roll, pairs across the track, welded and free bodies).
-#include "simbody/lateral_simbody.h"
-
+// The lateral plane on both engines (issue 13; since issue 20 the one Simbody vehicle and the one
+// linear model): Simbody's numerically linearised A(V) against the linear model's, eigenvalue by
+// eigenvalue, on the closed-form vehicles and on the shipped Manchester benchmark vehicle
+// (heights, roll, pairs across the track, welded and free bodies), and runs on a random track.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +9,8 @@
 #include <memory>
 
 #include "model/model_loader.h"
-#include "statespace/lateral_engine.h"
+#include "run/engine.h"
+#include "statespace/linear_model.h"
 #include "support/lateral_vehicles.h"
 #include "support/test_paths.h"
 #include "track/track_profile.h"
@@ -30,9 +30,9 @@ std::vector<std::complex<double>> calcEigenvalues(const Eigen::MatrixXd& a) {
 
 // Every eigenvalue of one engine has the other's within 1e-6 of its modulus (of 1/s for the
 // zero ones: the rigid bogie's roll has no stiffness).
-void expectSameEigenvalues(const LateralLayout& layout, double speed_m_s) {
-  const Eigen::MatrixXd a = LateralStateSpaceEngine(layout).calcStateMatrix(speed_m_s);
-  const Eigen::MatrixXd b = LateralSimbodyEngine(layout).calcStateMatrix(speed_m_s);
+void expectSameEigenvalues(const VehicleLayout& layout, double speed_m_s) {
+  const Eigen::MatrixXd a = makeEngine(EngineKind::kStateSpace, layout)->calcStateMatrix(speed_m_s);
+  const Eigen::MatrixXd b = makeEngine(EngineKind::kSimbody, layout)->calcStateMatrix(speed_m_s);
   ASSERT_EQ(a.rows(), b.rows());
   const auto x = calcEigenvalues(a), y = calcEigenvalues(b);
   for (const std::complex<double>& s : x) {
@@ -42,12 +42,16 @@ void expectSameEigenvalues(const LateralLayout& layout, double speed_m_s) {
   }
 }
 
+VehicleLayout makeLateral(VehicleDescription v, WeightTerms terms = WeightTerms::kRoll) {
+  return VehicleLayout(std::move(v), false, Plane::kLateral, terms);
+}
+
 TEST(LateralSimbodyTest, ClosedFormVehiclesAgreeOnBothEngines) {
   const test::WheelsetData w;
   for (double v : {5.0, 40.0, 120.0}) {
-    expectSameEigenvalues(LateralLayout(test::makeFreeWheelset(w)), v);
-    expectSameEigenvalues(LateralLayout(test::makeRigidBogie(w, 1.25)), v);
-    expectSameEigenvalues(LateralLayout(test::makeSprungWheelset(w, 1e6, 5e6)), v);
+    expectSameEigenvalues(makeLateral(test::makeFreeWheelset(w)), v);
+    expectSameEigenvalues(makeLateral(test::makeRigidBogie(w, 1.25)), v);
+    expectSameEigenvalues(makeLateral(test::makeSprungWheelset(w, 1e6, 5e6)), v);
   }
 }
 
@@ -56,7 +60,7 @@ TEST(LateralSimbodyTest, ManchesterVehicleAgreesOnBothEngines) {
       loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf"));
   for (WeightTerms terms : {WeightTerms::kRoll, WeightTerms::kNone}) {
     SCOPED_TRACE(getWeightTermsName(terms));
-    const LateralLayout layout(vehicle, terms);
+    const VehicleLayout layout = makeLateral(vehicle, terms);
     for (double v : {10.0, 50.0, 100.0}) expectSameEigenvalues(layout, v);
   }
 }
@@ -66,13 +70,14 @@ TEST(LateralSimbodyTest, ManchesterVehicleAgreesOnBothEngines) {
 // at w^2 = (2k s^2 - W h)/I_x on both engines.
 TEST(LateralSimbodyTest, TheWeightsRollTermMeetsTheClosedFormOnBothEngines) {
   const test::BodyOnTwoPairs p;
-  const LateralLayout layout(test::makeBodyOnTwoPairs(p));
+  const VehicleLayout layout = makeLateral(test::makeBodyOnTwoPairs(p));
   expectSameEigenvalues(layout, 20.0);
   const double w2 = (2 * p.stiffness_N_per_m * p.half_spacing_m * p.half_spacing_m -
                      p.mass_kg * kGravity_m_s2 * p.drop_m) /
                     p.roll_inertia_kg_m2;
   double nearest = INFINITY;
-  for (const auto& e : calcEigenvalues(LateralSimbodyEngine(layout).calcStateMatrix(20.0)))
+  for (const auto& e :
+       calcEigenvalues(makeEngine(EngineKind::kSimbody, layout)->calcStateMatrix(20.0)))
     nearest = std::min(nearest, std::abs(e - std::complex<double>(0.0, std::sqrt(w2))));
   EXPECT_LT(nearest / std::sqrt(w2), 1e-6);
 }
@@ -82,8 +87,8 @@ TEST(LateralSimbodyTest, TheWeightsRollTermMeetsTheClosedFormOnBothEngines) {
 TEST(LateralSimbodyTest, AirSpringRollStatesAgreeOnBothEngines) {
   const std::string text = test::makeManchesterOnAirSpringsText();
   ASSERT_FALSE(text.empty());
-  const LateralLayout layout(loadVehicleFromString(text, "air.urdf"));
-  EXPECT_EQ(LateralStateSpaceModel(layout).getNumAirSpringStates(), 2);
+  const VehicleLayout layout = makeLateral(loadVehicleFromString(text, "air.urdf"));
+  EXPECT_EQ(LinearModel(layout).getNumInternalStates(), 2);
   for (double v : {20.0, 80.0}) expectSameEigenvalues(layout, v);
 }
 
@@ -93,7 +98,7 @@ TEST(LateralSimbodyTest, AirSpringRollStatesAgreeOnBothEngines) {
 TEST(LateralSimbodyTest, RunsOnARandomTrackAgreeOnBothEngines) {
   const VehicleDescription vehicle =
       loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf"));
-  const LateralLayout layout(vehicle);
+  const VehicleLayout layout = makeLateral(vehicle);
   ProfileSynthesis synthesis;
   synthesis.length_m = 1000.0;
   const LateralTrack track =
@@ -103,13 +108,13 @@ TEST(LateralSimbodyTest, RunsOnARandomTrackAgreeOnBothEngines) {
                                     calcWheelsetOffsets(vehicle), 50.0);
   const ProfileExcitation cross_level(std::make_shared<TabulatedProfile>(track.cross_level), speed,
                                       calcWheelsetOffsets(vehicle), 50.0);
-  const LateralExcitation excitation{alignment, cross_level};
+  const TrackExcitation excitation{nullptr, &alignment, &cross_level, speed};
   SimulationOptions options;
   options.duration_s = 2.0;
   options.output_interval_s = 2e-3;
   options.accuracy = 1e-8;
-  const TimeHistory a = LateralStateSpaceEngine(layout).simulate(speed, excitation, options);
-  const TimeHistory b = LateralSimbodyEngine(layout).simulate(speed, excitation, options);
+  const TimeHistory a = makeEngine(EngineKind::kStateSpace, layout)->simulate(excitation, options);
+  const TimeHistory b = makeEngine(EngineKind::kSimbody, layout)->simulate(excitation, options);
   ASSERT_EQ(a.names, layout.getChannelNames());
   ASSERT_EQ(a.names, b.names);
   ASSERT_EQ(a.getNumSamples(), 1001u);
@@ -124,8 +129,8 @@ TEST(LateralSimbodyTest, RunsOnARandomTrackAgreeOnBothEngines) {
     EXPECT_LT(worst, 1e-4 * peak) << a.names[c] << " peak " << peak;
   }
   const NoExcitation level;
-  const TimeHistory rest =
-      LateralStateSpaceEngine(layout).simulate(speed, LateralExcitation{level, level}, options);
+  const TimeHistory rest = makeEngine(EngineKind::kStateSpace, layout)
+                               ->simulate(TrackExcitation{&level, &level, &level, speed}, options);
   for (size_t c = 1; c < rest.names.size(); ++c)
     for (double x : rest.columns[c]) ASSERT_EQ(x, 0.0) << rest.names[c];
 }

@@ -1,7 +1,7 @@
-// The lateral model against closed forms (issue 13): Klingel's kinematic frequency of a free
-// wheelset, the kinematic wavelength of a rigid two-axle bogie, and the critical speed and
-// frequency of a wheelset held by lateral and yaw springs (derived in docs/validation.md).
-#include "statespace/lateral_model.h"
+// The linear model's lateral plane against closed forms (issue 13): Klingel's kinematic frequency
+// of a free wheelset, the kinematic wavelength of a rigid two-axle bogie, and the critical speed
+// and frequency of a wheelset held by lateral and yaw springs (derived in docs/validation.md).
+#include "statespace/linear_model.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,11 @@
 namespace railsim {
 namespace {
 
-LocusPoint calcPoint(const LateralStateSpaceModel& model, double speed_m_s) {
+LinearModel makeLateralModel(VehicleDescription v) {
+  return LinearModel(VehicleLayout(std::move(v), false, Plane::kLateral));
+}
+
+LocusPoint calcPoint(const LinearModel& model, double speed_m_s) {
   return calcLocusPoint([&](double v) { return model.calcA(v); }, speed_m_s);
 }
 
@@ -27,8 +31,8 @@ double calcKlingelFrequency_Hz(const test::WheelsetData& w, double speed_m_s) {
 // at 1 m/s, 1e-5 at 5 m/s, 1.5e-4 at 10 m/s for this wheelset).
 TEST(LateralModelTest, FreeWheelsetHuntsAtKlingelsFrequencyAndIsAlwaysUnstable) {
   const test::WheelsetData w;
-  const LateralStateSpaceModel model{LateralLayout(test::makeFreeWheelset(w))};
-  ASSERT_EQ(model.getNumCoordinates(), 2);  // y, yaw
+  const LinearModel model = makeLateralModel(test::makeFreeWheelset(w));
+  ASSERT_EQ(model.getNumFree(), 2);  // y, yaw
   const auto departure = [&](double v) {
     return std::abs(
         calcPoint(model, v).getLeastStable()->frequency_Hz / calcKlingelFrequency_Hz(w, v) - 1.0);
@@ -53,8 +57,8 @@ TEST(LateralModelTest, RigidBogieHasTheKinematicWavelength) {
     test::WheelsetData w;
     w.f11_N = f11, w.f22_N = f22;
     const double b = 1.25;
-    const LateralStateSpaceModel model{LateralLayout(test::makeRigidBogie(w, b))};
-    ASSERT_EQ(model.getNumCoordinates(), 3);  // the frame's y, roll, yaw
+    const LinearModel model = makeLateralModel(test::makeRigidBogie(w, b));
+    ASSERT_EQ(model.getNumFree(), 3);  // the frame's y, roll, yaw
     const double expected =
         2 * M_PI *
         std::sqrt(w.r0_m * (f11 * w.l0_m * w.l0_m + f22 * b * b) / (f11 * w.l0_m * w.conicity));
@@ -75,7 +79,7 @@ TEST(LateralModelTest, RigidBogieHasTheKinematicWavelength) {
 TEST(LateralModelTest, SprungWheelsetLosesStabilityAtTheClosedFormSpeed) {
   const test::WheelsetData w;
   for (const auto& [k_y, k_psi] : {std::pair<double, double>{1e6, 5e6}, {3e6, 1e6}}) {
-    const LateralStateSpaceModel model{LateralLayout(test::makeSprungWheelset(w, k_y, k_psi))};
+    const LinearModel model = makeLateralModel(test::makeSprungWheelset(w, k_y, k_psi));
     const double m = w.mass_kg, i = w.yaw_inertia_kg_m2, l0 = w.l0_m, r0 = w.r0_m;
     const double p = i * w.f22_N + m * w.f11_N * l0 * l0;
     const double q = w.f11_N * l0 * l0 * k_y + w.f22_N * k_psi;
@@ -96,8 +100,8 @@ TEST(LateralModelTest, SprungWheelsetLosesStabilityAtTheClosedFormSpeed) {
 TEST(LateralModelTest, MatchedSpringsGiveTheSimpleCriticalSpeed) {
   const test::WheelsetData w;
   const double w0 = 2 * M_PI * 6.0;
-  const LateralStateSpaceModel model{LateralLayout(
-      test::makeSprungWheelset(w, w.mass_kg * w0 * w0, w.yaw_inertia_kg_m2 * w0 * w0))};
+  const LinearModel model = makeLateralModel(
+      test::makeSprungWheelset(w, w.mass_kg * w0 * w0, w.yaw_inertia_kg_m2 * w0 * w0));
   const double v_c = w0 * std::sqrt(w.r0_m * w.l0_m / w.conicity);
   const StateMatrixAtSpeed calc_a = [&](double v) { return model.calcA(v); };
   const LocusMode below = *calcLocusPoint(calc_a, 0.999 * v_c).getLeastStable();
@@ -120,7 +124,7 @@ TEST(LateralModelTest, ZeroEigenvaluesAreNeitherModesNorInstabilities) {
   guide.lateral_stiffness_N_per_m = 1e6, guide.longitudinal_stiffness_N_per_m = 5e6;
   guide.half_spacing_m = 1.0;
   v.elements.push_back(guide);
-  const LateralStateSpaceModel model{LateralLayout(v)};
+  const LinearModel model = makeLateralModel(v);
   const StateMatrixAtSpeed calc_a = [&](double speed) { return model.calcA(speed); };
   const LocusPoint point = calcLocusPoint(calc_a, 1.0);
   EXPECT_FALSE(point.unstable);
@@ -137,7 +141,7 @@ TEST(LateralModelTest, RefusesWhatItCannotModel) {
                            "<joint name=\"j\" type=\"floating\"><parent link=\"body\"/><child "
                            "link=\"wheelset\"/></joint><rail:wheelset link=\"wheelset\"/></robot>";
   try {
-    LateralLayout layout(loadVehicleFromString(text, "x.urdf"));
+    VehicleLayout layout(loadVehicleFromString(text, "x.urdf"), false, Plane::kLateral);
     FAIL() << "accepted a wheelset without contact";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("x.urdf:2: <link name=\"wheelset\">: a wheelset of the "
@@ -153,14 +157,14 @@ TEST(LateralModelTest, RefusesWhatItCannotModel) {
                     "</inertial></link><joint name=\"j\" type=\"fixed\"><parent link=\"box\"/>"
                     "<child link=\"wheelset\"/></joint></robot>";
   try {
-    LateralLayout layout(loadVehicleFromString(off, "off.urdf"));
+    VehicleLayout layout(loadVehicleFromString(off, "off.urdf"), false, Plane::kLateral);
     FAIL() << "accepted a body off the centre plane";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("centre of mass is at y = 0.1 m, expected 0"),
               std::string::npos)
         << e.what();
   }
-  const LateralStateSpaceModel model{LateralLayout(test::makeFreeWheelset(w))};
+  const LinearModel model = makeLateralModel(test::makeFreeWheelset(w));
   EXPECT_THROW(model.calcA(0.0), std::invalid_argument);
   EXPECT_THROW(model.calcA(std::nan("")), std::invalid_argument);
 }
