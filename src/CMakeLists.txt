@@ -62,7 +62,7 @@ add_library(railsim_simbody STATIC
   simbody/suspension_force.cpp
   simbody/modal_beam.cpp
   simbody/energy_monitor.cpp
-  simbody/lateral_forces.cpp
+  simbody/vehicle_forces.cpp
   simbody/simbody_vehicle.cpp
   simbody/simbody_linearization.cpp
   simbody/simbody_simulator.cpp

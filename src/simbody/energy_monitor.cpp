@@ -5,11 +5,15 @@ namespace railsim {
 EnergyMonitorImpl::EnergyMonitorImpl(const SimTK::GeneralForceSubsystem& forces,
                                      std::vector<const SuspensionForceImpl*> elements,
                                      std::vector<WheelsetEnd> wheelset_ends,
-                                     std::vector<const ModalBeamImpl*> beams)
+                                     std::vector<const ModalBeamImpl*> beams,
+                                     const SimTK::SimbodyMatterSubsystem* matter,
+                                     std::vector<const WheelRailContactImpl*> contacts)
     : forces_(forces),
       elements_(std::move(elements)),
       wheelset_ends_(std::move(wheelset_ends)),
-      beams_(std::move(beams)) {}
+      beams_(std::move(beams)),
+      matter_(matter),
+      contacts_(std::move(contacts)) {}
 
 void EnergyMonitorImpl::realizeTopology(SimTK::State& state) const {
   first_z_ = forces_.allocateZ(state, SimTK::Vector(2, 0.0));
@@ -23,6 +27,8 @@ void EnergyMonitorImpl::realizeAcceleration(const SimTK::State& state) const {
     input += end.upper ? -f_upper * end.element->getUpper().calcVelocity(state)
                        : f_upper * end.element->getLower().calcVelocity(state);
   }
+  if (matter_ != nullptr) input += matter_->calcMotionPower(state);
+  for (const WheelRailContactImpl* contact : contacts_) input += contact->calcPower(state);
   double dissipated = 0.0;
   for (const SuspensionForceImpl* e : elements_)
     dissipated += e->getOutput(state).dissipated_power_W;

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "model/free_free_beam.h"
-#include "simbody/lateral_forces.h"
+#include "simbody/vehicle_forces.h"
 
 namespace railsim {
 namespace {
@@ -102,8 +102,10 @@ SimbodyVehicle::SimbodyVehicle(const VehicleLayout& layout, const TrackExcitatio
   const bool with_pitch = layout_.getWeightTerms() == WeightTerms::kAll;
   for (const WeightForce& f : layout_.getWeightForces()) {
     const Mobilizers& m = mobilizers_[f.body];
-    SimTK::Force::ConstantForce(forces_, with_pitch ? m.mass : m.level,
-                                toSimTK(f.offset_from_com_m), SimTK::Vec3(0, 0, f.force_N));
+    const double height = vehicle.bodies[f.body].com_position_m[2] + f.offset_from_com_m[2];
+    SimTK::Force::Custom(forces_, new WeightForceImpl(with_pitch ? m.mass : m.level,
+                                                      toSimTK(f.offset_from_com_m), f.force_N,
+                                                      height));  // takes ownership
   }
   buildEnergyMonitor();
   if (control_ != nullptr)
@@ -311,10 +313,11 @@ void SimbodyVehicle::buildLateralForces() {
   const std::vector<int>& wheelsets = layout_.getWheelsets();
   for (size_t i = 0; i < wheelsets.size(); ++i) {
     const int w = wheelsets[i];
-    SimTK::Force::Custom(
-        forces_, new WheelRailContactImpl(getBody(w), toSimTK(vehicle.bodies[w].com_position_m),
-                                          vehicle.bodies[w].contact, layout_.calcContact(w),
-                                          track_.speed_m_s, track_.alignment, static_cast<int>(i)));
+    auto* contact = new WheelRailContactImpl(
+        getBody(w), toSimTK(vehicle.bodies[w].com_position_m), vehicle.bodies[w].contact,
+        layout_.calcContact(w), track_.speed_m_s, track_.alignment, static_cast<int>(i));
+    SimTK::Force::Custom(forces_, contact);  // takes ownership
+    contacts_.push_back(contact);
   }
 }
 
@@ -333,9 +336,14 @@ void SimbodyVehicle::buildEnergyMonitor() {
     for (const SuspensionForceImpl* impl : vertical_parts_[e]) addEnds(impl, static_cast<int>(e));
   for (int d = 0; d < getNumDampers(); ++d)
     addEnds(dampers_[d], layout_.getControlledElements()[d]);
+  // With the lateral plane a wheelset is free across the track: the work in is the prescribed
+  // motions' and the contact's instead.
+  const bool lateral = hasLateralMotion(layout_.getPlane());
+  if (lateral) wheelset_ends.clear();
   auto* energy =
       new EnergyMonitorImpl(forces_, all_parts_, wheelset_ends,
-                            std::vector<const ModalBeamImpl*>(beams_.begin(), beams_.end()));
+                            std::vector<const ModalBeamImpl*>(beams_.begin(), beams_.end()),
+                            lateral ? &matter_ : nullptr, contacts_);
   SimTK::Force::Custom(forces_, energy);  // takes ownership
   energy_ = energy;
 }
@@ -360,13 +368,14 @@ double SimbodyVehicle::calcReferenceElongation(int element, int axis) const {
 }
 
 double SimbodyVehicle::calcStoredEnergy(const SimTK::State& state) const {
-  // Wheelsets slide along the vertical only: their kinetic energy is m v^2 / 2, taken out.
   double energy = system_.calcKineticEnergy(state) + system_.calcPotentialEnergy(state);
+  for (const ModalBeamImpl* beam : beams_) energy += beam->calcKineticEnergy(state);
+  if (hasLateralMotion(layout_.getPlane())) return energy;
+  // Wheelsets slide along the vertical only: their kinetic energy is m v^2 / 2, taken out.
   for (const SimTK::MobilizedBody& w : wheelset_sliders_) {
     const double v = w.getOneU(state, 0);
     energy -= 0.5 * w.getBodyMass(state) * v * v;
   }
-  for (const ModalBeamImpl* beam : beams_) energy += beam->calcKineticEnergy(state);
   return energy;
 }
 

@@ -13,14 +13,15 @@
 // z-variable, a registered law, a semi-active damper) and, with the lateral plane, its lateral
 // part (k_y, c_y) and its longitudinal part (k_x, c_x, whose ends sit on the body without its
 // pitch: the layout leaves a longitudinal spring's pitch lever out, see BodyPoint), an anti-roll
-// bar's torque and each wheelset's contact (lateral_forces.h). With the lateral plane a pair
+// bar's torque and each wheelset's contact (vehicle_forces.h). With the lateral plane a pair
 // across the track (half_spacing s) is its two sides at +-s, each with half the values, so that
 // roll sees them; in the vertical plane alone it acts at its centre. Each flexible body adds a
 // modal force element with its bending coordinates in z.
 //
 // Gravity is left out: coordinates are measured from the static equilibrium, where the preload of
 // every spring balances the weight exactly as in the thesis's linear model. The weight's terms
-// (run/static_loads.h) are the layout's weight forces as constant vertical forces: on the body
+// (run/static_loads.h) are the layout's weight forces as constant vertical forces with their
+// potential energy (WeightForceImpl): on the body
 // without its pitch for WeightTerms::kRoll, on the body itself for kAll, so that both engines
 // take the same terms.
 #pragma once
@@ -36,6 +37,7 @@
 #include "simbody/modal_beam.h"
 #include "simbody/simbody_include.h"
 #include "simbody/suspension_force.h"
+#include "simbody/vehicle_forces.h"
 #include "track/wheelset_excitation.h"
 
 namespace railsim {
@@ -117,9 +119,10 @@ class SimbodyVehicle {
   void sampleControl(SimTK::State& state) const;
   const EnergyMonitorImpl& getEnergyMonitor() const { return *energy_; }
   // Stored energy: kinetic energy of the free bodies and the modes, potential energy of the
-  // springs and modes [J]; needs Stage::Velocity (the modes' part reads z). The energy monitor
-  // and this balance hold in the vertical plane (with the lateral one the contact's work is not
-  // booked yet).
+  // springs and modes [J]; needs Stage::Velocity (the modes' part reads z). In the vertical plane
+  // alone the wheelsets' kinetic energy is left out (the monitor books the work they do on the
+  // elements); with the lateral plane every body's is in (the monitor books the prescribed
+  // motions' work and the contact's).
   double calcStoredEnergy(const SimTK::State& state) const;
 
  private:
@@ -155,6 +158,7 @@ class SimbodyVehicle {
   std::vector<ModalBeamImpl*> beams_;                 // owned by their Force::Custom handles
   const EnergyMonitorImpl* energy_ = nullptr;         // owned by its Force::Custom handle
   std::vector<SimTK::MobilizedBody> wheelset_sliders_;  // the bounce sliders (energy bookkeeping)
+  std::vector<const WheelRailContactImpl*> contacts_;   // owned by their Force::Custom handles
   SimTK::State default_state_;
 };
 

@@ -3,6 +3,8 @@
 // plane keeps StateSpaceEngine (the thesis's model, with its controlled simulator).
 #pragma once
 
+#include <memory>
+
 #include "run/engine.h"
 #include "statespace/linear_model.h"
 #include "statespace/linear_simulator.h"
@@ -18,9 +20,16 @@ class LinearModelEngine : public Engine {
   using Engine::calcStateMatrix;
   using Engine::simulate;
   // Passive only: a semi-active layout is std::invalid_argument (calcLinearOutputMap).
+  // The discretisation is kept across runs at the same speed and step (several tracks, one
+  // speed); not thread-safe, as StateSpaceEngine (one engine per worker).
   TimeHistory simulate(const TrackExcitation& track, const SimulationOptions& options,
                        const ControlOptions*) const override {
-    return simulateLinearModel(model_, track, options);
+    checkSimulationOptions(options, getLayout().getChannels().size());
+    if (!simulator_ || simulator_->getSpeed() != track.speed_m_s ||
+        simulator_->getStep() != options.output_interval_s)
+      simulator_ =
+          std::make_unique<LinearSimulator>(model_, track.speed_m_s, options.output_interval_s);
+    return simulator_->simulate(track, options);
   }
   Eigen::MatrixXd calcStateMatrix(double speed_m_s) const override {
     if (!getLayout().isSemiActive()) return model_.calcA(speed_m_s);
@@ -31,6 +40,7 @@ class LinearModelEngine : public Engine {
 
  private:
   LinearModel model_;
+  mutable std::unique_ptr<LinearSimulator> simulator_;
 };
 
 }  // namespace railsim

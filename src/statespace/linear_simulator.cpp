@@ -123,39 +123,49 @@ Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, 
   return map;
 }
 
-TimeHistory simulateLinearModel(const LinearModel& model, const TrackExcitation& track,
-                                const SimulationOptions& options) {
-  const VehicleLayout& layout = model.getLayout();
+LinearSimulator::LinearSimulator(const LinearModel& model, double speed_m_s, double step_s)
+    : model_(model), speed_m_s_(speed_m_s), step_s_(step_s) {
+  outputs_ = calcLinearOutputMap(model, speed_m_s, step_s);
+  const Discretisation d = discretise(model.calcA(speed_m_s), model.calcB(speed_m_s), step_s);
+  phi_ = d.phi;
+  gamma_ = calcHermiteInputMap(d, model.getNumInputs());
+}
+
+TimeHistory LinearSimulator::simulate(const TrackExcitation& track,
+                                      const SimulationOptions& options) const {
+  const VehicleLayout& layout = model_.getLayout();
   checkSimulationOptions(options, layout.getChannels().size());
-  const double h = options.output_interval_s;
-  const Eigen::MatrixXd outputs = calcLinearOutputMap(model, track.speed_m_s, h);
-  const Eigen::MatrixXd a = model.calcA(track.speed_m_s), b = model.calcB(track.speed_m_s);
-  const int m = model.getNumInputs(), n_v = model.getNumStates();
+  const double h = step_s_;
+  if (std::abs(options.output_interval_s - h) > 1e-12 * h || track.speed_m_s != speed_m_s_)
+    throw std::invalid_argument("the linear simulator runs at its own step and speed");
+  const int m = model_.getNumInputs(), n_v = model_.getNumStates();
   const int n_a = m - 2 * layout.getNumConstrained();
-  const Discretisation d = discretise(a, b, h);
-  const Eigen::MatrixXd gamma = calcHermiteInputMap(d, m);
 
   TimeHistory history;
   history.names = layout.getChannelNames();
   history.columns.assign(history.names.size(), {});
   const long samples = std::lround(options.duration_s / h);
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(n_v);
+  for (std::vector<double>& column : history.columns) column.reserve(samples + 1);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(n_v), next(n_v);
   Eigen::VectorXd w(4 * m);  // [u_k; h u_k'; u_k+1; h u_k+1']
   calcInput(layout, track, n_a, 0.0, h, w.segment(0, m), w.segment(m, m));
-  Eigen::VectorXd q(n_v + 2 * m);
+  Eigen::VectorXd q(n_v + 2 * m), values(outputs_.rows());
   std::vector<double> row(history.names.size());
   RunClock clock(options);
   for (long k = 0; k <= samples; ++k) {
     const double t = k * h;
     clock.reached(t);
-    q << v, w.head(2 * m);
-    const Eigen::VectorXd values = outputs * q;
+    q.head(n_v) = v;
+    q.tail(2 * m) = w.head(2 * m);
+    values.noalias() = outputs_ * q;
     row[0] = t;
     for (Eigen::Index c = 0; c < values.size(); ++c) row[1 + c] = values(c);
     history.appendSample(row);
     if (k == samples) break;
     calcInput(layout, track, n_a, t + h, h, w.segment(2 * m, m), w.segment(3 * m, m));
-    v = d.phi * v + gamma * w;
+    next.noalias() = phi_ * v;
+    next.noalias() += gamma_ * w;
+    v.swap(next);
     w.head(2 * m) = w.tail(2 * m);
   }
   requireFiniteHistory(history);

@@ -21,10 +21,25 @@ namespace railsim {
 // engine's).
 Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, double step_s);
 
-// From rest (v = 0) over options.duration_s, one sample per output interval, at the track's
-// speed. Throws std::invalid_argument for bad options or a semi-active layout, SimulationError
-// for a run that goes non-finite (above the critical speed the motion grows without bound).
-TimeHistory simulateLinearModel(const LinearModel& model, const TrackExcitation& track,
-                                const SimulationOptions& options);
+// The discretisation at one speed and step, built once (a matrix exponential of the augmented
+// system: most of a short run's time) and kept for runs on any track at that speed and step.
+class LinearSimulator {
+ public:
+  // `model` must outlive the simulator. Throws std::invalid_argument for a semi-active layout
+  // or a speed the contact cannot take.
+  LinearSimulator(const LinearModel& model, double speed_m_s, double step_s);
+  double getSpeed() const { return speed_m_s_; }
+  double getStep() const { return step_s_; }
+  // From rest (v = 0) over options.duration_s, one sample per output interval (which must be
+  // the step: std::invalid_argument otherwise, and for bad options); the track's speed must be
+  // this one. Throws SimulationError for a run that goes non-finite (above the critical speed the
+  // motion grows without bound).
+  TimeHistory simulate(const TrackExcitation& track, const SimulationOptions& options) const;
+
+ private:
+  const LinearModel& model_;
+  double speed_m_s_, step_s_;
+  Eigen::MatrixXd phi_, gamma_, outputs_;
+};
 
 }  // namespace railsim

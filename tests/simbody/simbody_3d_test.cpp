@@ -5,13 +5,17 @@
 // linearisation agrees with the linear model's eigenvalue by eigenvalue.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <utility>
 
 #include "model/model_loader.h"
 #include "simbody/simbody_linearization.h"
+#include "simbody/simbody_simulator.h"
 #include "simbody/simbody_vehicle.h"
 #include "statespace/linear_model.h"
 #include "support/eigenvalues.h"
+#include "support/energy_balance.h"
 #include "support/lateral_vehicles.h"
 
 namespace railsim {
@@ -94,6 +98,51 @@ TEST(Simbody3dTest, BothEnginesAgreeOnSymmetricAndAsymmetricVehicles) {
                                    calcLinearEigenvalues(v.vehicle, Plane::k3d, speed, terms)),
             1e-6)
             << v.name << ", weight terms " << getWeightTermsName(terms) << ", " << speed << " m/s";
+}
+
+// Two sines per wheelset from t = 0, a (sin(w1 t + i) + 0.3 sin(w2 t + 2 i)), 1.3 and 7.1 Hz.
+class TwoSines : public WheelsetExcitation {
+ public:
+  explicit TwoSines(double amplitude) : a_(amplitude) {}
+  WheelsetMotion calcMotion(int i, double t) const override {
+    const double w1 = 2 * M_PI * 1.3, w2 = 2 * M_PI * 7.1;
+    const double p1 = w1 * t + i, p2 = w2 * t + 2 * i;
+    return {a_ * (std::sin(p1) + 0.3 * std::sin(p2)),
+            a_ * (w1 * std::cos(p1) + 0.3 * w2 * std::cos(p2)),
+            -a_ * (w1 * w1 * std::sin(p1) + 0.3 * w2 * w2 * std::sin(p2))};
+  }
+
+ private:
+  double a_;
+};
+
+// With the lateral plane the work in is the prescribed motions' (bounce and cross-level) and the
+// rails' through the contact; it equals the stored energy's change (every body's kinetic energy,
+// the springs' and the weight forces' potential) plus the dampers' dissipation within 1e-6 of the
+// work, on the lateral plane and in 3d, symmetric and asymmetric, on a track with every
+// irregularity.
+TEST(Simbody3dTest, TheEnergyBalanceClosesWithTheLateralPlane) {
+  const TwoSines profile(1e-3), alignment(2e-3), cross_level(1e-3);
+  const TrackExcitation track{&profile, &alignment, &cross_level, 30.0};
+  std::vector<std::pair<Named, Plane>> cases;
+  for (Named& v : getSymmetricVehicles()) cases.push_back({v, Plane::kLateral});
+  for (Named& v : getSymmetricVehicles()) cases.push_back({v, Plane::k3d});
+  cases.push_back({{"asymmetric Manchester", test::makeAsymmetricManchester(false)}, Plane::k3d});
+  cases.push_back(
+      {{"Manchester with a failed air spring", test::makeAsymmetricManchester(true)}, Plane::k3d});
+  for (const auto& [v, plane] : cases) {
+    const SimbodyVehicle simbody(VehicleLayout(v.vehicle, false, plane), track);
+    SimulationOptions options;
+    options.duration_s = 0.5;
+    options.accuracy = 1e-8;
+    test::EnergyBalanceWatch watch(simbody);
+    simulateSimbody(simbody, options, [&](const SimTK::State& s) { watch(s); });
+    ASSERT_GT(watch.getLargestWork(), 0.0) << v.name;
+    EXPECT_LT(watch.getWorstImbalance(), 1e-6 * watch.getLargestWork())
+        << v.name << " (" << getPlaneName(plane) << "): " << watch.getWorstImbalance() << " J of "
+        << watch.getLargestWork() << " J";
+    EXPECT_TRUE(watch.isDissipationMonotonic()) << v.name;
+  }
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
-// The lateral plane's forces on Simbody that are not a suspension element's directed part
-// (suspension_force.h): an anti-roll bar's torque on the relative roll, and the linear
-// wheel-rail contact of one wheelset (statespace/linear_model.h states the law).
+// The vehicle's forces on Simbody beside the suspension elements' directed parts
+// (suspension_force.h): an anti-roll bar's torque on the relative roll, the linear wheel-rail
+// contact of one wheelset (statespace/linear_model.h states the law), and a weight force.
 #pragma once
+
+#include <utility>
 
 #include "model/wheel_rail_contact.h"
 #include "simbody/simbody_include.h"
@@ -48,8 +50,14 @@ class WheelRailContactImpl : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+  // The power the rails put into the wheelset through the contact, F_y y_w' + M_z psi_w' [W];
+  // needs Stage::Velocity (the energy monitor books it as input work).
+  double calcPower(const SimTK::State& s) const;
 
  private:
+  // F_y [N] and M_z [N m] at the state.
+  std::pair<double, double> calcContactForces(const SimTK::State& s) const;
+
   SimTK::MobilizedBody wheelset_;
   SimTK::Vec3 reference_G_;
   WheelRailContact contact_;
@@ -57,6 +65,27 @@ class WheelRailContactImpl : public SimTK::Force::Custom::Implementation {
   double speed_m_s_;
   const WheelsetExcitation* alignment_;
   int index_;
+};
+
+// A constant vertical force f [N, up] at a station of a body (a weight force of
+// run/static_loads.h), with its potential energy -f (z - z_0), so that the energy balance holds.
+class WeightForceImpl : public SimTK::Force::Custom::Implementation {
+ public:
+  WeightForceImpl(SimTK::MobilizedBody body, SimTK::Vec3 station_B, double force_N,
+                  double reference_height_m)
+      : body_(body), station_B_(station_B), f_(force_N), z0_(reference_height_m) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+    body_.applyForceToBodyPoint(s, station_B_, SimTK::Vec3(0, 0, f_), body_forces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
+    return -f_ * (body_.findStationLocationInGround(s, station_B_)[2] - z0_);
+  }
+
+ private:
+  SimTK::MobilizedBody body_;
+  SimTK::Vec3 station_B_;
+  double f_, z0_;
 };
 
 }  // namespace railsim

@@ -1,4 +1,4 @@
-#include "simbody/lateral_forces.h"
+#include "simbody/vehicle_forces.h"
 
 #include <cmath>
 
@@ -22,9 +22,7 @@ SimTK::Real RollSpringImpl::calcPotentialEnergy(const SimTK::State& s) const {
   return 0.5 * k_ * roll * roll;
 }
 
-void WheelRailContactImpl::calcForce(const SimTK::State& s,
-                                     SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                                     SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+std::pair<double, double> WheelRailContactImpl::calcContactForces(const SimTK::State& s) const {
   const double alignment = alignment_ ? alignment_->calcMotion(index_, s.getTime()).z_m : 0.0;
   const double y = wheelset_.getBodyOriginLocation(s)[1] - reference_G_[1] - alignment;
   const double y_rate = wheelset_.getBodyOriginVelocity(s)[1];
@@ -38,8 +36,21 @@ void WheelRailContactImpl::calcForce(const SimTK::State& s,
   const double moment =
       -2 * c_.f11_N * l0 * (l0 * yaw_rate / v + contact_.conicity * y / contact_.rolling_radius_m) +
       2 * c_.f23_N_m * lateral_creep - 2 * c_.f33_N_m2 * yaw_rate / v;
+  return {force, moment};
+}
+
+void WheelRailContactImpl::calcForce(const SimTK::State& s,
+                                     SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                                     SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+  const auto [force, moment] = calcContactForces(s);
   wheelset_.applyForceToBodyPoint(s, SimTK::Vec3(0), SimTK::Vec3(0, force, 0), body_forces);
   wheelset_.applyBodyTorque(s, SimTK::Vec3(0, 0, moment), body_forces);
+}
+
+double WheelRailContactImpl::calcPower(const SimTK::State& s) const {
+  const auto [force, moment] = calcContactForces(s);
+  return force * wheelset_.getBodyOriginVelocity(s)[1] +
+         moment * wheelset_.getBodyAngularVelocity(s)[2];
 }
 
 }  // namespace railsim
