@@ -135,10 +135,12 @@ int simulatePlanes(const Arguments& args, Plane plane, EngineKind engine,
     if (args.has(option))
       throw UsageError(std::string(option) + ": the " + plane_name +
                        " plane runs passive (no controller yet)");
+  if (args.has("--substeps"))
+    throw UsageError("--substeps: an option of controlled runs, and the " + plane_name +
+                     " plane runs passive");
   if (plane == Plane::kLateral) {
-    for (const char* option :
-         {"--modes", "--substeps", "--max-wall", "--lead-in", "--track-scale", "--wavelength",
-          "--amplitude", "--height", "--ramp", "--lateral-track"})
+    for (const char* option : {"--modes", "--lead-in", "--track-scale", "--wavelength",
+                               "--amplitude", "--height", "--ramp", "--lateral-track"})
       if (args.has(option))
         throw UsageError(std::string(option) +
                          ": not an option of the lateral plane (its track is ERRI B176's "

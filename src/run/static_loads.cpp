@@ -196,6 +196,7 @@ StaticLoads calcStaticLoads(const VehicleDescription& v) {
          {std::pair<int, double>{e.upper.body, couple}, {e.lower.body, -couple}}) {
       const int host = findHost(v, body);
       if (v.bodies[host].role == BodyRole::kWheelset) moment[host] -= c;
+      if (c != 0.0 && statics.isFree(body) && !on_rails[host]) loads.couples.push_back({body, c});
     }
   }
   for (int w = 0; w < n_bodies; ++w) {

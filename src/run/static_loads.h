@@ -48,6 +48,14 @@ struct WeightForce {
   double force_N = 0.0;
 };
 
+// A static roll couple on a body: an anti-roll bar's share of the weight's roll moment, torque_N_m
+// about x (right-handed), which the weight forces of the body then balance. It has no lever, so
+// no weight term; the Simbody engine applies it so that the vehicle is at rest at q = 0.
+struct WeightCouple {
+  int body = -1;
+  double torque_N_m = 0.0;
+};
+
 struct WheelLoads {
   double left_N = 0.0, right_N = 0.0;  // left at y = +l0
 };
@@ -59,6 +67,8 @@ struct StaticLoads {
   // force on its two ends (a pair across the track, half_spacing s, per side at y +- s), in
   // element order; none on a body that stands on the rails (see above), a wheelset or the ground.
   std::vector<WeightForce> forces;
+  // Every anti-roll bar's static couple on its two bodies (on the same bodies as the forces).
+  std::vector<WeightCouple> couples;
 };
 
 // Throws ModelError "FILE:LINE: <link name=...>: ..." naming a body whose weight (or its moment)

@@ -68,7 +68,10 @@ VehicleLayout::VehicleLayout(VehicleDescription vehicle, bool semi_active, Plane
   if (roll_terms || pitch_terms || loads_needed) {
     StaticLoads loads = calcStaticLoads(vehicle_);
     wheel_loads_ = std::move(loads.wheels);
-    if (roll_terms || pitch_terms) weight_forces_ = std::move(loads.forces);
+    if (roll_terms || pitch_terms) {
+      weight_forces_ = std::move(loads.forces);
+      weight_couples_ = std::move(loads.couples);
+    }
   }
   // The contact's coefficients now, so that a Hertz ellipse off Kalker's table is a model error
   // with its place.

@@ -174,6 +174,8 @@ class VehicleLayout {
   ContactCoefficients calcContact(int wheelset) const;
   // The weight's forces whose levers give the weight terms (empty with WeightTerms::kNone).
   const std::vector<WeightForce>& getWeightForces() const { return weight_forces_; }
+  // The anti-roll bars' static couples that balance those forces (no lever, no weight term).
+  const std::vector<WeightCouple>& getWeightCouples() const { return weight_couples_; }
 
   // Every element's linear components, element by element (see LinearComponent), and the
   // internal states they hold, in that order.
@@ -217,6 +219,7 @@ class VehicleLayout {
   WeightTerms weight_;
   std::vector<WheelLoads> wheel_loads_;  // per body, when statics was solved
   std::vector<WeightForce> weight_forces_;
+  std::vector<WeightCouple> weight_couples_;
   std::vector<Coordinate> constrained_, free_;
   std::vector<int> wheelsets_;
   std::vector<BodyMotion> motions_;

@@ -1,5 +1,6 @@
 #include "simbody/simbody_vehicle.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -107,6 +108,14 @@ SimbodyVehicle::SimbodyVehicle(const VehicleLayout& layout, const TrackExcitatio
                                                       toSimTK(f.offset_from_com_m), f.force_N,
                                                       height));  // takes ownership
   }
+  // The anti-roll bars' static couples, on the roll of the body's assembly (none without roll).
+  for (const WeightCouple& c : layout_.getWeightCouples()) {
+    int host = c.body;
+    while (vehicle.bodies[host].welded_to >= 0) host = vehicle.bodies[host].welded_to;
+    if (!mobilizers_[host].roll.isEmptyHandle())
+      SimTK::Force::Custom(forces_, new MobilityTorqueImpl(mobilizers_[host].roll,
+                                                           c.torque_N_m));  // takes ownership
+  }
   buildEnergyMonitor();
   if (control_ != nullptr)
     system_.addEventHandler(new ControlSampler(*this, control_->getSampleTime()));  // owned
@@ -121,7 +130,7 @@ void SimbodyVehicle::buildBodies() {
   const bool vertical = hasVerticalMotion(plane), lateral = hasLateralMotion(plane);
   const int n_bodies = static_cast<int>(vehicle.bodies.size());
   mobilizers_.assign(n_bodies, {});
-  int wheelset_index = 0;
+  const std::vector<int>& wheelsets = layout_.getWheelsets();
   for (int b = 0; b < n_bodies; ++b) {
     const Body& body = vehicle.bodies[b];
     Mobilizers& m = mobilizers_[b];
@@ -131,7 +140,9 @@ void SimbodyVehicle::buildBodies() {
     }
     if (body.welded_to >= 0) continue;  // below, once its host is built
     const bool wheelset = body.role == BodyRole::kWheelset;
-    const int track_index = wheelset ? wheelset_index++ : -1;
+    // The track's index of a wheelset: its place among the layout's (welded ones included).
+    const int track_index =
+        static_cast<int>(std::find(wheelsets.begin(), wheelsets.end(), b) - wheelsets.begin());
     // The vertical plane alone keeps the thesis's bodies: pitch inertia only (the other two are
     // carried along), and a stand-in mass on a wheelset whose inertia never enters.
     SimTK::MassProperties mass;

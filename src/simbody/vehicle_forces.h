@@ -88,4 +88,23 @@ class WeightForceImpl : public SimTK::Force::Custom::Implementation {
   double f_, z0_;
 };
 
+// A constant torque [N m] on one mobility (a roll pin: an anti-roll bar's static couple of
+// run/static_loads.h), with its potential energy -torque q.
+class MobilityTorqueImpl : public SimTK::Force::Custom::Implementation {
+ public:
+  MobilityTorqueImpl(SimTK::MobilizedBody mobilizer, double torque_N_m)
+      : mobilizer_(mobilizer), torque_(torque_N_m) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+    mobilizer_.applyOneMobilityForce(s, 0, torque_, mobility_forces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
+    return -torque_ * mobilizer_.getOneQ(s, 0);
+  }
+
+ private:
+  SimTK::MobilizedBody mobilizer_;
+  double torque_;
+};
+
 }  // namespace railsim

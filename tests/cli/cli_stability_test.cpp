@@ -173,6 +173,7 @@ TEST_F(CliStabilityTest, SimulateRunsTheCoupledVehicle) {
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {" --plane 3d --lateral-track bumpy", "--lateral-track: "},
            {" --plane 3d --controller skyhook", "runs passive"},
+           {" --plane 3d --substeps 4", "--substeps: an option of controlled runs"},
            {" --plane lateral --lateral-track none", "--lateral-track: not an option"},
            {" --lateral-track none", "--lateral-track: an option of --plane 3d"},
            {" --plane 2d", "--plane: "}}) {

@@ -2,7 +2,8 @@
 // track's centre line the planes decouple, so the 3-D eigenvalues are the vertical plane's and
 // the lateral plane's together; for an asymmetric one (centre of mass off the centre line, left
 // and right stiffness different, one air spring failed) they couple, and the Simbody vehicle's
-// linearisation agrees with the linear model's eigenvalue by eigenvalue.
+// linearisation agrees with the linear model's eigenvalue by eigenvalue (within 1e-8, measured
+// about 1e-9; the issue asks 1e-6).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,7 +48,9 @@ struct Named {
 std::vector<Named> getSymmetricVehicles() {
   return {{"Manchester", loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf"))},
           {"Manchester on air springs",
-           loadVehicleFromString(test::makeManchesterOnAirSpringsText(), "air.urdf")}};
+           loadVehicleFromString(test::makeManchesterOnAirSpringsText(), "air.urdf")},
+          {"Manchester with a flexible carbody",
+           loadVehicleFromString(test::makeFlexibleManchesterText(), "flexible.urdf")}};
 }
 
 TEST(Simbody3dTest, SymmetricVehiclesDecoupleIntoThePlanes) {
@@ -87,17 +90,41 @@ TEST(Simbody3dTest, BothEnginesAgreeOnSymmetricAndAsymmetricVehicles) {
   // secondary springs at y_i, e = 0.05 m the centre of mass's offset (an air spring's k + k_U).
   EXPECT_EQ(getCarbodyBounceRoll(vehicles[0].vehicle), 0.0);
   const double springs = 559000.0 * 0.95 - 301000.0 * 1.05 - 860000.0 * 0.05;
-  EXPECT_NEAR(getCarbodyBounceRoll(vehicles[2].vehicle), springs, 1e-9 * 559000.0);
+  EXPECT_NEAR(getCarbodyBounceRoll(vehicles[3].vehicle), springs, 1e-9 * 559000.0);
   const double air = 1403700.0 * 0.95 - 1200000.0 * 1.05 - 2807400.0 * 0.05;
-  EXPECT_NEAR(getCarbodyBounceRoll(vehicles[3].vehicle), air, 1e-9 * 1403700.0);
+  EXPECT_NEAR(getCarbodyBounceRoll(vehicles[4].vehicle), air, 1e-9 * 1403700.0);
   for (const Named& v : vehicles)
     for (WeightTerms terms : {WeightTerms::kRoll, WeightTerms::kAll, WeightTerms::kNone})
       for (double speed : {10.0, 50.0})
         EXPECT_LT(
             calcEigenvalueMismatch(calcSimbodyEigenvalues(v.vehicle, Plane::k3d, speed, terms),
                                    calcLinearEigenvalues(v.vehicle, Plane::k3d, speed, terms)),
-            1e-6)
+            1e-8)
             << v.name << ", weight terms " << getWeightTermsName(terms) << ", " << speed << " m/s";
+}
+
+// Anti-roll bars in both pairs of a body whose centre of mass is 0.1 m off the centre plane: the
+// bars carry part of the weight's roll moment at rest, a static couple the Simbody vehicle must
+// apply too (without it the body is not at rest at q = 0 and its linearisation picks up a yaw
+// term from pitch, 0.14 1/s^2). Its two identical wheelsets give double eigenvalues, which a
+// 1e-13 difference in A moves by 1e-7, so A itself is compared: within 1e-10 of its largest
+// entry.
+TEST(Simbody3dTest, AntiRollBarsKeepTheVehicleAtRest) {
+  test::BodyOnTwoPairs bars;
+  bars.roll_stiffness_N_m_per_rad = 3e5;
+  bars.centre_y_m = 0.1;
+  const VehicleDescription v = test::makeBodyOnTwoPairs(bars);
+  for (WeightTerms terms : {WeightTerms::kRoll, WeightTerms::kAll, WeightTerms::kNone})
+    for (double speed : {10.0, 50.0}) {
+      const VehicleLayout layout(v, false, Plane::k3d, terms);
+      EXPECT_EQ(layout.getWeightCouples().empty(), terms == WeightTerms::kNone);
+      TrackExcitation straight;
+      straight.speed_m_s = speed;
+      const Eigen::MatrixXd a = calcSimbodyStateMatrix(SimbodyVehicle(layout, straight));
+      const Eigen::MatrixXd b = LinearModel(layout).calcA(speed);
+      EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-10 * b.cwiseAbs().maxCoeff())
+          << getWeightTermsName(terms) << ", " << speed << " m/s";
+    }
 }
 
 // Two sines per wheelset from t = 0, a (sin(w1 t + i) + 0.3 sin(w2 t + 2 i)), 1.3 and 7.1 Hz.

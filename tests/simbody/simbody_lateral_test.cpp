@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <memory>
+#include <utility>
 
 #include "model/model_loader.h"
 #include "run/engine.h"
@@ -133,6 +135,62 @@ TEST(LateralSimbodyTest, RunsOnARandomTrackAgreeOnBothEngines) {
                                ->simulate(TrackExcitation{&level, &level, &level, speed}, options);
   for (size_t c = 1; c < rest.names.size(); ++c)
     for (double x : rest.columns[c]) ASSERT_EQ(x, 0.0) << rest.names[c];
+}
+
+// The track's index of a wheelset is its place among all wheelsets, welded ones included: a
+// rigid bogie's two welded wheelsets, then a trailing wheelset on its own mobilizer, sprung to
+// the frame, on an alignment and a cross-level different under each wheelset. Both engines
+// within 1e-4 of every channel's peak (10 um and 10 urad: the small-amplitude limit).
+TEST(LateralSimbodyTest, WeldedAndFreeWheelsetsReadTheirOwnTrack) {
+  const test::WheelsetData w;
+  std::string text =
+      test::openRobot("bogie_and_trailer") +
+      "<link name=\"frame\"><inertial><mass value=\"2000\"/><inertia ixx=\"1000\" "
+      "ixy=\"0\" ixz=\"0\" iyy=\"1500\" iyz=\"0\" izz=\"1800\"/></inertial></link>\n";
+  for (const auto& [name, x] : {std::pair<const char*, double>{"front", 1.25}, {"rear", -1.25}})
+    text += test::formatWheelsetLink(name, w) + "<joint name=\"" + name +
+            "_weld\" type=\"fixed\"><parent link=\"frame\"/><child link=\"" + name +
+            "\"/><origin xyz=\"" + formatNumber(x) + " 0 0\"/></joint>\n" +
+            test::formatContact(name, w);
+  text += test::formatWheelsetLink("trailer", w) +
+          "<joint name=\"t\" type=\"floating\"><parent link=\"frame\"/><child "
+          "link=\"trailer\"/><origin xyz=\"-4 0 0\"/></joint>\n" +
+          test::formatContact("trailer", w) +
+          "<rail:spring_damper name=\"drawbar\" stiffness=\"1000000\" damping=\"0\" "
+          "lateral_stiffness=\"1000000\" longitudinal_stiffness=\"5000000\" "
+          "half_spacing=\"1\"><rail:upper link=\"frame\" xyz=\"-4 0 0\"/><rail:lower "
+          "link=\"trailer\"/></rail:spring_damper>\n</robot>\n";
+  const VehicleLayout layout = makeLateral(loadVehicleFromString(text, "trailer.urdf"));
+  ASSERT_EQ(layout.getNumConstrained(), 1);  // the trailer's cross-level alone
+  ASSERT_EQ(layout.getConstrainedCoordinates()[0].name, "trailer.cross_level");
+  // Different under each wheelset: a phase per index.
+  struct Phased : WheelsetExcitation {
+    double a;
+    explicit Phased(double amplitude) : a(amplitude) {}
+    WheelsetMotion calcMotion(int i, double t) const override {
+      const double w1 = 2 * M_PI * (1.1 + 0.7 * i);
+      return {a * std::sin(w1 * t + i), a * w1 * std::cos(w1 * t + i),
+              -a * w1 * w1 * std::sin(w1 * t + i)};
+    }
+  };
+  const Phased alignment(1e-5), cross_level(1e-5);
+  const TrackExcitation track{nullptr, &alignment, &cross_level, 20.0};
+  SimulationOptions options;
+  options.duration_s = 1.0;
+  options.amplitude_scale_m = 1e-5;
+  options.accuracy = 1e-8;
+  const TimeHistory a = makeEngine(EngineKind::kStateSpace, layout)->simulate(track, options);
+  const TimeHistory b = makeEngine(EngineKind::kSimbody, layout)->simulate(track, options);
+  ASSERT_EQ(a.names, b.names);
+  for (size_t c = 1; c < a.names.size(); ++c) {
+    double peak = 0.0, worst = 0.0;
+    for (size_t k = 0; k < a.getNumSamples(); ++k) {
+      peak = std::max(peak, std::abs(a.columns[c][k]));
+      worst = std::max(worst, std::abs(a.columns[c][k] - b.columns[c][k]));
+    }
+    EXPECT_GT(peak, 0.0) << a.names[c];
+    EXPECT_LT(worst, 1e-4 * peak) << a.names[c] << " peak " << peak;
+  }
 }
 
 }  // namespace

@@ -98,6 +98,19 @@ inline std::string makeManchesterOnAirSpringsText() {
   return text;
 }
 
+// The Manchester vehicle with a flexible carbody (two free-free bending modes, 24 m, EJ 2.5e9
+// N m^2; our choice, near configuration 1's): bending coordinates beside the lateral ones in 3d.
+inline std::string makeFlexibleManchesterText() {
+  std::string text = readManchesterText();
+  const size_t end = text.rfind("</robot>");
+  if (end == std::string::npos) return "";
+  return text.insert(end,
+                     "<rail:flexible_body link=\"carbody\" length=\"24\" "
+                     "bending_stiffness=\"2.5e9\" modes=\"2\"><rail:mode number=\"1\" "
+                     "damping_ratio=\"0.02\"/><rail:mode number=\"2\" "
+                     "damping_ratio=\"0.03\"/></rail:flexible_body>\n");
+}
+
 // A body on two wheelsets (x = -a and +a) through one vertical pair each (the pair's total k,
 // half_spacing s, no damping), the pairs' ends h below the body's centre of mass; the centre of
 // mass at y = e, height `height` above rail level (the wheelsets' at their rolling radius). The
