@@ -44,6 +44,21 @@ void expectSameEigenvalues(const VehicleLayout& layout, double speed_m_s) {
   }
 }
 
+// Every channel of run b within 1e-4 of run a's peak, and none of a's at zero throughout.
+void expectRunsAgree(const TimeHistory& a, const TimeHistory& b) {
+  ASSERT_EQ(a.names, b.names);
+  ASSERT_EQ(a.getNumSamples(), b.getNumSamples());
+  for (size_t c = 1; c < a.names.size(); ++c) {
+    double peak = 0.0, worst = 0.0;
+    for (size_t k = 0; k < a.getNumSamples(); ++k) {
+      peak = std::max(peak, std::abs(a.columns[c][k]));
+      worst = std::max(worst, std::abs(a.columns[c][k] - b.columns[c][k]));
+    }
+    EXPECT_GT(peak, 0.0) << a.names[c];
+    EXPECT_LT(worst, 1e-4 * peak) << a.names[c] << " peak " << peak;
+  }
+}
+
 VehicleLayout makeLateral(VehicleDescription v, WeightTerms terms = WeightTerms::kRoll) {
   return VehicleLayout(std::move(v), false, Plane::kLateral, terms);
 }
@@ -121,15 +136,7 @@ TEST(LateralSimbodyTest, RunsOnARandomTrackAgreeOnBothEngines) {
   ASSERT_EQ(a.names, b.names);
   ASSERT_EQ(a.getNumSamples(), 1001u);
   ASSERT_EQ(b.getNumSamples(), 1001u);
-  for (size_t c = 1; c < a.names.size(); ++c) {
-    double peak = 0.0, worst = 0.0;
-    for (size_t k = 0; k < a.getNumSamples(); ++k) {
-      peak = std::max(peak, std::abs(a.columns[c][k]));
-      worst = std::max(worst, std::abs(a.columns[c][k] - b.columns[c][k]));
-    }
-    EXPECT_GT(peak, 0.0) << a.names[c];
-    EXPECT_LT(worst, 1e-4 * peak) << a.names[c] << " peak " << peak;
-  }
+  expectRunsAgree(a, b);
   const NoExcitation level;
   const TimeHistory rest = makeEngine(EngineKind::kStateSpace, layout)
                                ->simulate(TrackExcitation{&level, &level, &level, speed}, options);
@@ -182,15 +189,7 @@ TEST(LateralSimbodyTest, WeldedAndFreeWheelsetsReadTheirOwnTrack) {
   const TimeHistory a = makeEngine(EngineKind::kStateSpace, layout)->simulate(track, options);
   const TimeHistory b = makeEngine(EngineKind::kSimbody, layout)->simulate(track, options);
   ASSERT_EQ(a.names, b.names);
-  for (size_t c = 1; c < a.names.size(); ++c) {
-    double peak = 0.0, worst = 0.0;
-    for (size_t k = 0; k < a.getNumSamples(); ++k) {
-      peak = std::max(peak, std::abs(a.columns[c][k]));
-      worst = std::max(worst, std::abs(a.columns[c][k] - b.columns[c][k]));
-    }
-    EXPECT_GT(peak, 0.0) << a.names[c];
-    EXPECT_LT(worst, 1e-4 * peak) << a.names[c] << " peak " << peak;
-  }
+  expectRunsAgree(a, b);
 }
 
 }  // namespace
