@@ -38,3 +38,17 @@ add_test(NAME example_user_controller
          COMMAND railsim simulate models/config1.urdf --controller $<TARGET_FILE:bounce_hook>
                  --duration 0.5
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# A user's law on the carbody's first bending mode (interface version 2's modes), by path into a
+# controlled run of the flexible coach on both engines; the exit status decides the test.
+add_library(modal_hook MODULE user_controller/modal_hook.cpp)
+target_include_directories(modal_hook PRIVATE ${PROJECT_SOURCE_DIR}/plugins/include)
+set_target_properties(modal_hook PROPERTIES
+                      CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/examples)
+foreach(engine statespace simbody)
+  add_test(NAME example_modal_hook_${engine}
+           COMMAND railsim simulate models/config1_3d.urdf --engine ${engine}
+                   --controller $<TARGET_FILE:modal_hook> --param gain_mode=1e6 --duration 0.5
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

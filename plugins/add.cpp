@@ -8,8 +8,8 @@ namespace {
 struct Add : HookLaw {
   static constexpr const char* kName = "add";
   static constexpr const char* kDescription =
-      "Acceleration-Driven Damper, thesis eq. 4.4.1: u_R = -1/2 (G_z zdot_B + x G_theta "
-      "thetadot_B) when xddot dL' > 0, else 0";
+      "Acceleration-Driven Damper, thesis eq. 4.4.1: u_R = -1/n (G_z zdot_B + x G_theta "
+      "thetadot_B + y G_phi phidot_B) when xddot dL' > 0, else 0";
 
   static double calcForce(const double* values, const RailsimSample& sample,
                           const RailsimDamperSample& damper) {

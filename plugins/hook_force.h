@@ -33,7 +33,16 @@ constexpr RailsimParameter kGainPitch = {"gain_pitch", 50000.0,
 constexpr RailsimParameter kReference = {
     "reference", 0.0,
     "motion tested by the condition: 0 the bogie's bounce, 1 the damper's upper end [-]"};
-enum HookParameter { kGainZIndex = 0, kGainPitchIndex = 1, kReferenceIndex = 2 };
+// Our choice (the thesis's model has no roll): the pitch gain's value, so that a bogie's roll and
+// pitch are held alike per metre of lever; it acts only on dampers off the centre line.
+constexpr RailsimParameter kGainRoll = {
+    "gain_roll", 50000.0, "G_phi, roll sky-hook gain, for dampers off the centre line [N s/m]"};
+enum HookParameter {
+  kGainZIndex = 0,
+  kGainPitchIndex = 1,
+  kReferenceIndex = 2,
+  kGainRollIndex = 3
+};
 
 inline bool checkNonNegative(const char* name, double value, char* error, size_t error_size) {
   if (std::isfinite(value) && value >= 0.0) return true;
@@ -49,11 +58,12 @@ inline bool checkReference(double value, char* error, size_t error_size) {
   return false;
 }
 
-// gain_z, gain_pitch and reference at kGainZIndex.. of `values`.
+// gain_z, gain_pitch, reference and gain_roll at kGainZIndex.. of `values`.
 inline bool checkHookParameters(const double* values, char* error, size_t error_size) {
   return checkNonNegative("gain_z", values[kGainZIndex], error, error_size) &&
          checkNonNegative("gain_pitch", values[kGainPitchIndex], error, error_size) &&
-         checkReference(values[kReferenceIndex], error, error_size);
+         checkReference(values[kReferenceIndex], error, error_size) &&
+         checkNonNegative("gain_roll", values[kGainRollIndex], error, error_size);
 }
 
 // The thesis leaves x_i of its conditions undefined: reference 0 is the bogie's own bounce (the
@@ -70,18 +80,25 @@ inline double getTestedAcceleration(double reference, const RailsimSample& sampl
 
 // Thesis eq. 4.3.1: u_R = -1/2 (G_z zdot_B + x G_theta thetadot_B) [N], x the damper's signed
 // lever arm (the thesis's +-b: + for the front damper of a bogie). Half, because the two dampers
-// of a bogie share its bounce force.
+// of a bogie share its bounce force. With dampers on both sides (issue 20) n dampers share it and
+// each adds the roll term of its side y (+ left):
+//   u_R = -1/n (G_z zdot_B + x G_theta thetadot_B + y G_phi phidot_B),
+// which is eq. 4.3.1 for the thesis's two dampers, and for four at (+-b, +-s) asks each side half
+// of what the centre damper asked: the bogie's bounce force and pitch moment are the thesis's,
+// and its roll moment is -s^2 G_phi phidot_B.
 inline double calcHookForce(const double* values, const RailsimSample& sample,
                             const RailsimDamperSample& damper) {
   const RailsimBodySample& bogie = sample.bodies[damper.body];
-  return -0.5 * (values[kGainZIndex] * bogie.z_rate_m_s +
-                 damper.lever_arm_m * values[kGainPitchIndex] * bogie.pitch_rate_rad_s);
+  return -(1.0 / damper.num_sharing) *
+         (values[kGainZIndex] * bogie.z_rate_m_s +
+          damper.lever_arm_m * values[kGainPitchIndex] * bogie.pitch_rate_rad_s +
+          damper.lateral_offset_m * values[kGainRollIndex] * bogie.roll_rate_rad_s);
 }
 
 // What the laws that apply eq. 4.3.1's force share (skyhook, add, sh_add): a law derives from it
 // and adds kName, kDescription and calcForce.
 struct HookLaw {
-  static constexpr RailsimParameter kParameters[] = {kGainZ, kGainPitch, kReference};
+  static constexpr RailsimParameter kParameters[] = {kGainZ, kGainPitch, kReference, kGainRoll};
 
   static bool check(const double* values, char* error, size_t error_size) {
     return checkHookParameters(values, error, error_size);
@@ -124,6 +141,11 @@ struct LawPlugin {
       if (damper.body < 0 || damper.body >= sample->num_bodies) {
         writeError(error, error_size, "damper %d: body index %d out of range (%d bodies)", i,
                    damper.body, sample->num_bodies);
+        return 1;
+      }
+      if (damper.num_sharing < 1 || damper.num_sharing > sample->num_dampers) {
+        writeError(error, error_size, "damper %d: %d dampers share its body (%d dampers)", i,
+                   damper.num_sharing, sample->num_dampers);
         return 1;
       }
       required_force_N[i] = Law::calcForce(values, *sample, damper);

@@ -1,5 +1,6 @@
 // Two-state SkyHook, thesis eq. 4.3.1 with Table 4.1: u_R = -1/2 (G_z zdot_B + x G_theta
-// thetadot_B) when xdot dL' > 0, else 0.
+// thetadot_B) when xdot dL' > 0, else 0; 1/n and a roll term with dampers on both sides
+// (hook_force.h).
 #include "hook_force.h"
 
 namespace railsim_plugins {
@@ -8,8 +9,8 @@ namespace {
 struct SkyHook : HookLaw {
   static constexpr const char* kName = "skyhook";
   static constexpr const char* kDescription =
-      "two-state SkyHook, thesis eq. 4.3.1 and Table 4.1: u_R = -1/2 (G_z zdot_B + x G_theta "
-      "thetadot_B) when xdot dL' > 0, else 0";
+      "two-state SkyHook, thesis eq. 4.3.1 and Table 4.1: u_R = -1/n (G_z zdot_B + x G_theta "
+      "thetadot_B + y G_phi phidot_B) when xdot dL' > 0, else 0";
 
   static double calcForce(const double* values, const RailsimSample& sample,
                           const RailsimDamperSample& damper) {

@@ -34,6 +34,7 @@ add_executable(railsim_tests
   statespace/controlled_simulator_test.cpp
   run/controlled_engines_test.cpp
   run/sampled_control_test.cpp
+  run/side_dampers_test.cpp
   run/element_damper_force_test.cpp
   run/static_loads_test.cpp
   run/three_dimensional_runs_test.cpp
@@ -63,14 +64,16 @@ target_compile_definitions(railsim_tests PRIVATE
   RAILSIM_EXECUTABLE="$<TARGET_FILE:railsim>"
   RAILSIM_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins"
   RAILSIM_BROKEN_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/broken_plugins"
-  RAILSIM_USER_CONTROLLER="$<TARGET_FILE:bounce_hook>")
-add_dependencies(railsim_tests railsim railsim_plugins railsim_broken_plugins bounce_hook)
+  RAILSIM_USER_CONTROLLER="$<TARGET_FILE:bounce_hook>"
+  RAILSIM_MODAL_HOOK="$<TARGET_FILE:modal_hook>")
+add_dependencies(railsim_tests railsim railsim_plugins railsim_broken_plugins bounce_hook
+                 modal_hook)
 
 # Deliberately broken controller plugins for the loader's misuse tests, and `constant`, a
 # well-behaved one for the engines' physics tests: built here, never installed, never in plugins/.
 add_custom_target(railsim_broken_plugins)
-foreach(broken no_symbols wrong_version null_descriptor descriptor_version null_compute
-               misbehaving constant)
+foreach(broken no_symbols wrong_version version_1 null_descriptor descriptor_version
+               null_compute misbehaving constant)
   add_library(broken_${broken} MODULE plugins/broken/${broken}.cpp)
   target_include_directories(broken_${broken} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/include)
   set_target_properties(broken_${broken} PROPERTIES

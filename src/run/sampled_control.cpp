@@ -86,13 +86,58 @@ SampledControl::SampledControl(const VehicleLayout& layout, const ControlOptions
     RailsimDamperSample s{};
     s.body = sample_body[element.upper.body];
     s.lever_arm_m = element.upper.offset_from_com_m[0];
+    s.lateral_offset_m = element.upper.offset_from_com_m[1];
     s.spring_stiffness_N_per_m = element.stiffness_N_per_m;
     damper_samples_.push_back(s);
   }
+  for (RailsimDamperSample& s : damper_samples_)
+    for (const RailsimDamperSample& other : damper_samples_) s.num_sharing += other.body == s.body;
+
+  // What the controller measures, each a row over x: the bodies' motions, the bending modes, the
+  // points' vertical and lateral displacements.
+  num_coordinates_ = layout.getNumCoordinates();
+  plane_ = layout.getPlane() == Plane::kVertical  ? RAILSIM_PLANE_VERTICAL
+           : layout.getPlane() == Plane::kLateral ? RAILSIM_PLANE_LATERAL
+                                                  : RAILSIM_PLANE_3D;
+  for (size_t b = 0; b < vehicle.bodies.size(); ++b)
+    if (sample_body[b] >= 0) {
+      const BodyMotion& m = layout.getMotion(static_cast<int>(b));
+      for (const std::vector<double>* row : {&m.z, &m.pitch, &m.y, &m.roll, &m.yaw})
+        addMeasure(*row);
+    }
+  body_samples_.resize(body_names_.size());
+  if (hasVerticalMotion(layout.getPlane()))
+    for (size_t f = 0; f < vehicle.flexible_bodies.size(); ++f) {
+      const FlexibleBody& flexible = vehicle.flexible_bodies[f];
+      for (size_t i = 0; i < flexible.modes.size(); ++i) {
+        std::vector<double> row(num_coordinates_, 0.0);
+        row[layout.getBendingIndex(static_cast<int>(f), static_cast<int>(i))] = 1.0;
+        addMeasure(row);
+        mode_names_.push_back(vehicle.bodies[flexible.body].name + ".G" + std::to_string(i + 1));
+        mode_samples_.push_back({sample_body[flexible.body], static_cast<int>(i) + 1, 0, 0, 0});
+      }
+    }
+  const auto addPoint = [&](const BodyPoint& point, std::string name) {
+    addMeasure(point.jacobian[2]);
+    addMeasure(point.jacobian[1]);
+    point_names_.push_back(std::move(name));
+    RailsimPointSample s{};
+    s.body = sample_body[point.body];
+    s.dx_m = point.offset_from_com_m[0], s.dy_m = point.offset_from_com_m[1];
+    s.dz_m = point.offset_from_com_m[2];
+    point_samples_.push_back(s);
+  };
+  for (const SupportPoint& support : layout.getSupportPoints())
+    addPoint(layout.getEnd(support.element, support.upper),
+             vehicle.elements[support.element].name + (support.upper ? ".upper" : ".lower"));
+  for (const ComfortPointSpec& comfort : vehicle.comfort_points)
+    addPoint(layout.makePoint(comfort.point.body, comfort.point.offset_from_com_m), comfort.name);
+
   for (const std::string& name : body_names_) body_name_ptrs_.push_back(name.c_str());
   for (const std::string& name : damper_names_) damper_name_ptrs_.push_back(name.c_str());
-  body_samples_.resize(body_names_.size());
-  estimators_.assign(2 * (body_names_.size() + damper_names_.size()),
+  for (const std::string& name : mode_names_) mode_name_ptrs_.push_back(name.c_str());
+  for (const std::string& name : point_names_) point_name_ptrs_.push_back(name.c_str());
+  estimators_.assign(2 * damper_names_.size(),
                      AccelerationEstimator(options.acceleration_filter_Hz, options_.sample_time_s));
   const int n_d = getNumDampers();
   plugin_force_N_.assign(n_d, 0.0);
@@ -102,20 +147,48 @@ SampledControl::SampledControl(const VehicleLayout& layout, const ControlOptions
       options.plugin->create(options.parameters, static_cast<int>(body_names_.size()), n_d);
 }
 
-void SampledControl::sample(double time_s, const std::vector<BodyKinematics>& bodies,
+void SampledControl::addMeasure(const std::vector<double>& row) {
+  Measure m{{}, AccelerationEstimator(options_.acceleration_filter_Hz, options_.sample_time_s)};
+  for (size_t k = 0; k < row.size(); ++k)
+    if (row[k] != 0.0) m.row.emplace_back(static_cast<int>(k), row[k]);
+  measures_.push_back(std::move(m));
+}
+
+SampledControl::Measured SampledControl::measure(Measure& m, const std::vector<double>& x,
+                                                 const std::vector<double>& rates) {
+  double value = 0.0, rate = 0.0;
+  for (const auto& [k, c] : m.row) value += c * x[k], rate += c * rates[k];
+  return {value, rate, m.estimator.update(rate)};
+}
+
+void SampledControl::sample(double time_s, const std::vector<double>& coordinates,
+                            const std::vector<double>& rates,
                             const std::vector<DamperKinematics>& dampers) {
-  if (bodies.size() != body_samples_.size() || dampers.size() != damper_samples_.size())
-    throw std::logic_error("SampledControl::sample: one entry per free body and damper expected");
+  if (coordinates.size() != static_cast<size_t>(num_coordinates_) ||
+      rates.size() != coordinates.size() || dampers.size() != damper_samples_.size())
+    throw std::logic_error("SampledControl::sample: one entry per coordinate and damper expected");
   last_sample_time_s_ = time_s;
   size_t e = 0;
-  for (size_t b = 0; b < bodies.size(); ++b) {
-    const BodyKinematics& k = bodies[b];
-    RailsimBodySample& s = body_samples_[b];
-    s.z_m = k.z_m, s.z_rate_m_s = k.z_rate_m_s, s.pitch_rad = k.pitch_rad;
-    s.pitch_rate_rad_s = k.pitch_rate_rad_s;
-    s.z_acc_m_s2 = estimators_[e++].update(k.z_rate_m_s);
-    s.pitch_acc_rad_s2 = estimators_[e++].update(k.pitch_rate_rad_s);
+  const auto next = [&]() { return measure(measures_[e++], coordinates, rates); };
+  for (RailsimBodySample& s : body_samples_) {
+    const Measured z = next(), pitch = next(), y = next(), roll = next(), yaw = next();
+    s.z_m = z.value, s.z_rate_m_s = z.rate, s.z_acc_m_s2 = z.acceleration;
+    s.pitch_rad = pitch.value, s.pitch_rate_rad_s = pitch.rate;
+    s.pitch_acc_rad_s2 = pitch.acceleration;
+    s.y_m = y.value, s.y_rate_m_s = y.rate, s.y_acc_m_s2 = y.acceleration;
+    s.roll_rad = roll.value, s.roll_rate_rad_s = roll.rate, s.roll_acc_rad_s2 = roll.acceleration;
+    s.yaw_rad = yaw.value, s.yaw_rate_rad_s = yaw.rate, s.yaw_acc_rad_s2 = yaw.acceleration;
   }
+  for (RailsimModeSample& s : mode_samples_) {
+    const Measured q = next();
+    s.q_m = q.value, s.q_rate_m_s = q.rate, s.q_acc_m_s2 = q.acceleration;
+  }
+  for (RailsimPointSample& s : point_samples_) {
+    const Measured z = next(), y = next();
+    s.z_m = z.value, s.z_rate_m_s = z.rate, s.z_acc_m_s2 = z.acceleration;
+    s.y_m = y.value, s.y_rate_m_s = y.rate, s.y_acc_m_s2 = y.acceleration;
+  }
+  e = 0;
   for (size_t d = 0; d < dampers.size(); ++d) {
     const DamperKinematics& k = dampers[d];
     RailsimDamperSample& s = damper_samples_[d];
@@ -136,6 +209,13 @@ void SampledControl::sample(double time_s, const std::vector<BodyKinematics>& bo
   sample.num_dampers = getNumDampers();
   sample.dampers = damper_samples_.data();
   sample.damper_names = damper_name_ptrs_.data();
+  sample.plane = plane_;
+  sample.num_modes = static_cast<int>(mode_samples_.size());
+  sample.modes = mode_samples_.data();
+  sample.mode_names = mode_name_ptrs_.data();
+  sample.num_points = static_cast<int>(point_samples_.size());
+  sample.points = point_samples_.data();
+  sample.point_names = point_name_ptrs_.data();
   controller_->calcRequiredForces(sample, plugin_force_N_);
   // K_PC scales u_R, F_min and F_max alike, so I_R follows from the unscaled values.
   for (int d = 0; d < getNumDampers(); ++d) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run/controller.h"
@@ -17,11 +18,8 @@
 
 namespace railsim {
 
-// What an engine measures at a sample time. Bodies: the free bodies in file order; dampers: the
-// layout's semi-active dampers in order. SI units, pitch nose-up, elongation positive in tension.
-struct BodyKinematics {
-  double z_m = 0.0, z_rate_m_s = 0.0, pitch_rad = 0.0, pitch_rate_rad_s = 0.0;
-};
+// What an engine measures of a semi-active damper at a sample time, along its direction (the
+// layout's semi-active dampers in order). SI units, elongation positive in tension.
 struct DamperKinematics {
   double elongation_m = 0.0, rate_m_s = 0.0, upper_rate_m_s = 0.0, lower_rate_m_s = 0.0;
 };
@@ -59,10 +57,13 @@ class SampledControl {
   const DamperCurve& getCurve(int damper) const { return curves_[damper]; }
   double getTimeConstant(int damper) const { return time_constants_[damper]; }
 
-  // One sample at `time_s` (the filters advance by one sample), one entry per free body and per
-  // damper. Throws ControllerRunError, also for a required force that K_PC makes non-finite.
-  void sample(double time_s, const std::vector<BodyKinematics>& bodies,
-              const std::vector<DamperKinematics>& dampers);
+  // One sample at `time_s` (the filters advance by one sample): the layout's coordinates
+  // x = {x_C; x_F} and their rates, in its order, and one entry per damper. The bodies', modes'
+  // and points' motions the controller sees are the small-angle ones over x (the layout's rows),
+  // so that both engines give it the same numbers for the same motion. Throws
+  // ControllerRunError, also for a required force that K_PC makes non-finite.
+  void sample(double time_s, const std::vector<double>& coordinates,
+              const std::vector<double>& rates, const std::vector<DamperKinematics>& dampers);
   // Held until the next sample: u_R (K_PC included) and I_R per damper; zero before the first.
   const std::vector<double>& getRequiredForces() const { return required_force_N_; }
   const std::vector<double>& getRequiredCurrents() const { return required_current_; }
@@ -74,11 +75,28 @@ class SampledControl {
   std::unique_ptr<Controller> controller_;
   std::vector<DamperCurve> curves_;
   std::vector<double> time_constants_;
-  std::vector<std::string> body_names_, damper_names_;
-  std::vector<const char*> body_name_ptrs_, damper_name_ptrs_;
+  // A measured quantity: a sparse row over x (value = row x, rate = row x'), and the estimator
+  // of its acceleration. Per body z, pitch, y, roll, yaw; per mode q; per point z, y.
+  struct Measure {
+    std::vector<std::pair<int, double>> row;
+    AccelerationEstimator estimator;
+  };
+  struct Measured {
+    double value, rate, acceleration;
+  };
+  Measured measure(Measure& m, const std::vector<double>& x, const std::vector<double>& rates);
+  void addMeasure(const std::vector<double>& row);
+
+  int num_coordinates_ = 0;
+  std::vector<std::string> body_names_, damper_names_, mode_names_, point_names_;
+  std::vector<const char*> body_name_ptrs_, damper_name_ptrs_, mode_name_ptrs_, point_name_ptrs_;
   std::vector<RailsimBodySample> body_samples_;
   std::vector<RailsimDamperSample> damper_samples_;
-  // Per body: z and pitch rate; per damper: elongation rate and upper-end velocity.
+  std::vector<RailsimModeSample> mode_samples_;
+  std::vector<RailsimPointSample> point_samples_;
+  int plane_ = RAILSIM_PLANE_VERTICAL;
+  std::vector<Measure> measures_;  // bodies (5 each), then modes, then points (2 each)
+  // Per damper: elongation rate and upper-end velocity.
   std::vector<AccelerationEstimator> estimators_;
   std::vector<double> plugin_force_N_, required_force_N_, required_current_;
   double last_sample_time_s_ = -HUGE_VAL;

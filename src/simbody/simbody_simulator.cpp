@@ -65,8 +65,14 @@ class Recorder {
         case ChannelKind::kSupportAcceleration: {
           const SupportPoint& p = layout.getSupportPoints()[i];
           const AttachmentPoint& point = vehicle_.getEnd(p.element, p.upper);
-          value = channels[c].kind == ChannelKind::kSupportPosition ? point.calcPosition(state)
-                                                                    : point.calcAcceleration(state);
+          // The displacement from rest, where the point stands at its body's centre's height
+          // plus its offset (the bodies' centres are placed at their file positions).
+          const BodyPoint& rest = layout.getEnd(p.element, p.upper);
+          const double rest_z =
+              layout.getVehicle().bodies[rest.body].com_position_m[2] + rest.offset_from_com_m[2];
+          value = channels[c].kind == ChannelKind::kSupportPosition
+                      ? point.calcPosition(state) - rest_z
+                      : point.calcAcceleration(state);
           break;
         }
         case ChannelKind::kElementForce: {  // its vertical force, the sides' sum

@@ -458,13 +458,13 @@ double SimbodyVehicle::getCoordinateAcceleration(const SimTK::State& state,
 
 void SimbodyVehicle::sampleControl(SimTK::State& state) const {
   system_.realize(state, SimTK::Stage::Velocity);
-  const std::vector<Coordinate>& free = layout_.getFreeCoordinates();
-  std::vector<BodyKinematics> bodies;
-  for (size_t k = 0; k < free.size(); ++k)
-    if (free[k].kind == Coordinate::Kind::kBounce)  // then its pitch (VehicleLayout's order)
-      bodies.push_back({getCoordinateValue(state, free[k]), getCoordinateRate(state, free[k]),
-                        getCoordinateValue(state, free[k + 1]),
-                        getCoordinateRate(state, free[k + 1])});
+  std::vector<double> x, rates;
+  for (const std::vector<Coordinate>* list :
+       {&layout_.getConstrainedCoordinates(), &layout_.getFreeCoordinates()})
+    for (const Coordinate& c : *list) {
+      x.push_back(getCoordinateValue(state, c));
+      rates.push_back(getCoordinateRate(state, c));
+    }
   std::vector<DamperKinematics> dampers;
   for (const SemiActiveDamperImpl* d : dampers_) {
     const double upper_rate = d->getUpper().calcVelocity(state);
@@ -472,7 +472,7 @@ void SimbodyVehicle::sampleControl(SimTK::State& state) const {
     const double elongation = d->calcElongation(state);
     dampers.push_back({elongation, upper_rate - lower_rate, upper_rate, lower_rate});
   }
-  control_->sample(state.getTime(), bodies, dampers);
+  control_->sample(state.getTime(), x, rates, dampers);
   for (int d = 0; d < getNumDampers(); ++d)
     dampers_[d]->setSample(state, control_->getRequiredForces()[d],
                            control_->getRequiredCurrents()[d]);

@@ -176,29 +176,25 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
   Eigen::VectorXd base(n), next(2 * d), residual(2 * d), kin(2 * d), kin0(2 * d);
   Eigen::VectorXd sample(output_map_.rows()), kinematics(4 * d), su(n + m);
   SmallLu lu(2 * d);
-  std::vector<BodyKinematics> bodies;
+  std::vector<double> x(n_c_ + n_f), rates(n_c_ + n_f);  // the layout's x = {z_C; x_F}, x'
   std::vector<DamperKinematics> dampers(d);
-  std::vector<int> body_bounce;  // free-coordinate index of each free body's bounce
-  for (int k = 0; k < n_f; ++k)
-    if (layout.getFreeCoordinates()[k].kind == Coordinate::Kind::kBounce) body_bounce.push_back(k);
-  bodies.resize(body_bounce.size());
   const double h = step_s_, kpc = control.getKpc();
   std::vector<double> inverse_tau(d);
   for (int j = 0; j < d; ++j) inverse_tau[j] = 1.0 / control.getTimeConstant(j);
 
   // The controller at the current end of the step: measure, sample, hold I_R in p.
   const auto runController = [&](double t) {
-    for (size_t b = 0; b < body_bounce.size(); ++b) {
-      const int k = body_bounce[b];  // bounce, then pitch (VehicleLayout's order)
-      bodies[b] = {p(model_.displacementOffset() + k), p(model_.velocityOffset() + k),
-                   p(model_.displacementOffset() + k + 1), p(model_.velocityOffset() + k + 1)};
+    for (int k = 0; k < n_c_; ++k) rates[k] = p(n + k), x[k] = p(n + n_c_ + k);  // u_C
+    for (int k = 0; k < n_f; ++k) {
+      x[n_c_ + k] = p(model_.displacementOffset() + k);
+      rates[n_c_ + k] = p(model_.velocityOffset() + k);
     }
     su << p.head(n), p.segment(n, m);
     kinematics.noalias() = measure_ * su;
     for (int j = 0; j < d; ++j)
       dampers[j] = {kinematics(4 * j), kinematics(4 * j + 1), kinematics(4 * j + 2),
                     kinematics(4 * j + 3)};
-    control.sample(t, bodies, dampers);
+    control.sample(t, x, rates, dampers);
     for (int j = 0; j < d; ++j) p(n + 4 * m + j) = control.getRequiredCurrents()[j];
   };
   // The damper equations at a step end with the kinematics `kin` and currents `current`: the

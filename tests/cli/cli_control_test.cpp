@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "io/time_history_csv.h"
 #include "railsim_controller.h"
 #include "support/cli_runner.h"
+#include "support/controlled_run.h"
 #include "support/test_directory.h"
 #include "support/test_paths.h"
 
@@ -160,6 +162,29 @@ TEST_F(CliControlTest, UserControllerByPath) {
             std::string::npos);
   EXPECT_NE(text.find("# param.gain=200000\n"), std::string::npos);
   EXPECT_NE(text.find(",damper_22.rate"), std::string::npos);
+}
+
+// The example law on the carbody's first bending mode: with g_z = 0 its force comes from the
+// mode's rate alone (interface version 2's modes), so it asks something only because it sees the
+// bending; on a rigid carbody it fails the run with its own message.
+TEST_F(CliControlTest, ModalHookExampleSeesTheBending) {
+  const RunResult r = simulate(std::string("--controller ") + RAILSIM_MODAL_HOOK +
+                               " --param gain_z=0 --param gain_mode=1e6");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<double>& u_r = test::column(readTimeHistoryCsv(csv_), "damper_11.u_R");
+  EXPECT_GT(std::count_if(u_r.begin(), u_r.end(), [](double u) { return u != 0.0; }), 50)
+      << "u_R from the bending mode's rate alone";
+
+  std::string rigid = test::readText(model_);
+  const size_t from = rigid.find("  <rail:flexible_body");
+  const std::string end_tag = "</rail:flexible_body>\n";
+  rigid.erase(from, rigid.find(end_tag) + end_tag.size() - from);
+  model_ = test::makeTestDirectory("cli_control_rigid") / "rigid.urdf";
+  std::ofstream(model_) << rigid;
+  fs::remove(csv_);
+  expectFailure(simulate(std::string("--controller ") + RAILSIM_MODAL_HOOK), 3,
+                {"controller \"modal_hook\"", "no bending mode"});
+  fs::remove_all(fs::path(model_).parent_path());
 }
 
 TEST_F(CliControlTest, MissingPluginIsNamed) {

@@ -86,6 +86,17 @@ TEST(ControllerPlugin, WrongInterfaceVersionIsCheckedFirst) {
                                        std::to_string(RAILSIM_CONTROLLER_INTERFACE_VERSION)});
 }
 
+// A plugin built against version 1 (before the lateral motions, modes and points) is refused by
+// name with the version it was built for and the one this railsim needs.
+TEST(ControllerPlugin, PluginOfVersionOneIsRefusedByName) {
+  ASSERT_EQ(RAILSIM_CONTROLLER_INTERFACE_VERSION, 2);
+  const std::string path = brokenPlugin("version_1");
+  expectContains(loadError(path),
+                 {"controller \"libbroken_version_1.so\" (" + path + ")",
+                  "built for controller interface version 1, this railsim needs version 2 "
+                  "(rebuild it against this railsim's railsim_controller.h)"});
+}
+
 TEST(ControllerPlugin, DescriptorOfAnotherVersion) {
   expectContains(loadError(brokenPlugin("descriptor_version")),
                  {"its descriptor says interface version " +
@@ -108,18 +119,20 @@ TEST(ControllerPlugin, UnknownParameterListsTheKnownOnes) {
                    plugin->resolveParameters({{"gain", 1.0}});
                  }),
                  {"controller \"skyhook\" (" + plugin->getPath() + "): unknown parameter \"gain\"",
-                  "(known: gain_z, gain_pitch, reference)"});
+                  "(known: gain_z, gain_pitch, reference, gain_roll)"});
 }
 
 TEST(ControllerPlugin, ResolveParametersAppliesTheGivenOnes) {
   const auto plugin = ControllerPlugin::load("skyhook", RAILSIM_PLUGIN_DIR);
   const std::vector<ControllerParameter> parameters =
       plugin->resolveParameters({{"gain_pitch", 1.5}});
-  ASSERT_EQ(parameters.size(), 3u);
+  ASSERT_EQ(parameters.size(), 4u);
   EXPECT_EQ(parameters[0].name, "gain_z");
   EXPECT_EQ(parameters[0].value, 300000.0);
   EXPECT_EQ(parameters[1].value, 1.5);
   EXPECT_EQ(parameters[2].value, 0.0);
+  EXPECT_EQ(parameters[3].name, "gain_roll");
+  EXPECT_EQ(parameters[3].value, 50000.0);
   EXPECT_NE(parameters[0].description.find("[N s/m]"), std::string::npos);
 }
 

@@ -77,12 +77,16 @@ TEST(SampledControl, HoldsKpcTimesThePluginsForceAndAnIndependentCurrent) {
   EXPECT_EQ(unit.getRequiredCurrents(), std::vector<double>(4, 0.0));
 
   const double z_rate = 0.02, pitch_rate = 0.01, rate = 0.03;  // zdot dL' > 0: SkyHook is on
-  int free_bodies = 0;
-  for (const Body& b : vehicle.bodies) free_bodies += b.role == BodyRole::kFree;
-  const std::vector<BodyKinematics> bodies(free_bodies, {0.0, z_rate, 0.0, pitch_rate});
+  const std::vector<double> x(layout.getNumCoordinates(), 0.0);
+  std::vector<double> rates = x;
+  for (size_t b = 0; b < vehicle.bodies.size(); ++b)
+    if (vehicle.bodies[b].role == BodyRole::kFree) {
+      rates[layout.getBounceIndex(static_cast<int>(b))] = z_rate;
+      rates[layout.getPitchIndex(static_cast<int>(b))] = pitch_rate;
+    }
   const std::vector<DamperKinematics> dampers(4, {0.0, rate, rate, 0.0});
-  unit.sample(0.0, bodies, dampers);
-  scaled.sample(0.0, bodies, dampers);
+  unit.sample(0.0, x, rates, dampers);
+  scaled.sample(0.0, x, rates, dampers);
   int inside = 0;
   for (int j = 0; j < 4; ++j) {
     const SemiActiveDamper& d = vehicle.semi_active_dampers[layout.getSemiActiveDampers()[j]];

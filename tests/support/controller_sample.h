@@ -19,6 +19,7 @@ struct ControllerSampleBuilder {
       dampers[i].body = kBogie;
       dampers[i].lever_arm_m = i == kRear ? -kLeverArm_m : kLeverArm_m;
       dampers[i].spring_stiffness_N_per_m = 2.4e6;
+      dampers[i].num_sharing = 2;
       dampers[i].min_force_N = 1e3;
       dampers[i].max_force_N = 2e4;
     }
