@@ -124,20 +124,23 @@ LateralTrackInput makeLateralTrack(const Arguments& args, Plane plane) {
   return input;
 }
 
-// --plane lateral|3d: passive runs of the lateral plane (on ERRI B176's alignment and
-// cross-level) or of the coupled 3-D vehicle (the vertical plane's track and the lateral one).
+// --plane lateral|3d: runs of the lateral plane (on ERRI B176's alignment and cross-level) or of
+// the coupled 3-D vehicle (the vertical plane's track and the lateral one); controlled on the
+// Simbody engine.
 int simulatePlanes(const Arguments& args, Plane plane, EngineKind engine,
                    const SimulationOptions& options, const std::vector<double>& speeds,
                    const std::vector<std::string>& csv_paths,
                    const std::vector<std::string>& mat_paths, std::ostream& out) {
   const std::string plane_name = getPlaneName(plane);
-  for (const char* option : kControlOptions)
-    if (args.has(option))
-      throw UsageError(std::string(option) + ": the " + plane_name +
-                       " plane runs passive (no controller yet)");
+  const std::optional<ControlOptions> control = getControlOptions(args);
+  if (control && engine == EngineKind::kStateSpace)
+    throw UsageError("--controller: the state-space engine runs the " + plane_name +
+                     " plane passive (a controlled run there: --engine simbody)");
   if (args.has("--substeps"))
-    throw UsageError("--substeps: an option of controlled runs, and the " + plane_name +
-                     " plane runs passive");
+    throw UsageError(
+        "--substeps: an option of the vertical plane's controlled state-space "
+        "runs, not of the " +
+        plane_name + " plane");
   if (plane == Plane::kLateral) {
     for (const char* option : {"--modes", "--lead-in", "--track-scale", "--wavelength",
                                "--amplitude", "--height", "--ramp", "--lateral-track"})
@@ -152,7 +155,7 @@ int simulatePlanes(const Arguments& args, Plane plane, EngineKind engine,
   const std::string& path = args.positional()[0];
   const VehicleDescription vehicle = loadVehicle(path, load);
   const WeightTerms weight = getWeightTerms(args);
-  const VehicleLayout layout(vehicle, false, plane, weight);
+  const VehicleLayout layout(vehicle, control.has_value(), plane, weight);
   const std::unique_ptr<Engine> runner = makeEngine(engine, layout);
   try {
     checkSimulationOptions(options, layout.getChannels().size());
@@ -185,7 +188,7 @@ int simulatePlanes(const Arguments& args, Plane plane, EngineKind engine,
       track.alignment = &a.emplace(lateral.alignment, speed, offsets, front_start);
       track.cross_level = &c.emplace(lateral.cross_level, speed, offsets, front_start);
     }
-    histories.push_back(runner->simulate(track, options));
+    histories.push_back(runner->simulate(track, options, control ? &*control : nullptr));
     std::vector<std::string>& notes = histories.back().notes;
     notes = {"railsim simulate " + path, "plane=" + plane_name,
              std::string("weight_terms=") + getWeightTermsName(weight),
@@ -198,6 +201,8 @@ int simulatePlanes(const Arguments& args, Plane plane, EngineKind engine,
     notes.push_back("seed=" + args.get("--seed", "1"));
     if (engine == EngineKind::kSimbody)
       notes.push_back("accuracy=" + formatNumber(options.accuracy));
+    if (control)
+      for (const std::string& line : describeControl(*control, vehicle)) notes.push_back(line);
   }
   for (size_t i = 0; i < speeds.size(); ++i) {
     out << "railsim simulate " << path << ": "

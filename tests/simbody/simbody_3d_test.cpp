@@ -11,10 +11,12 @@
 #include <utility>
 
 #include "model/model_loader.h"
+#include "run/sampled_control.h"
 #include "simbody/simbody_linearization.h"
 #include "simbody/simbody_simulator.h"
 #include "simbody/simbody_vehicle.h"
 #include "statespace/linear_model.h"
+#include "support/controlled_run.h"
 #include "support/eigenvalues.h"
 #include "support/energy_balance.h"
 #include "support/lateral_vehicles.h"
@@ -170,6 +172,60 @@ TEST(Simbody3dTest, TheEnergyBalanceClosesWithTheLateralPlane) {
         << watch.getLargestWork() << " J";
     EXPECT_TRUE(watch.isDissipationMonotonic()) << v.name;
   }
+}
+
+// The 3-D coach with its 8 semi-active primary dampers under SkyHook in 3d (issue 20, item 5): the
+// energy balance closes with the dampers' dissipation in it, every damper dissipates, and the
+// roll term works: with gain_roll = 0 (and the bogie's bounce as the tested motion) the two sides
+// of an axle, where both are switched on (each by its own dL'), ask the same force; with the
+// default G_phi they differ by the roll term.
+TEST(Simbody3dTest, EightSemiActiveDampersInThreeDimensions) {
+  const VehicleLayout layout(loadVehicle(test::sourcePath("models/config1_3d.urdf")), true,
+                             Plane::k3d);
+  ASSERT_EQ(layout.getSemiActiveDampers().size(), 8u);
+  const TwoSines profile(1e-3), alignment(2e-3), cross_level(1e-3);
+  const TrackExcitation track{&profile, &alignment, &cross_level, 30.0};
+  double side_difference[2] = {0.0, 0.0};
+  for (int roll = 0; roll < 2; ++roll) {
+    SampledControl control(
+        layout,
+        test::makeControl("skyhook", roll ? std::map<std::string, double>{}
+                                          : std::map<std::string, double>{{"gain_roll", 0.0}}),
+        1e-3);
+    const SimbodyVehicle simbody(layout, track, &control);
+    SimulationOptions options;
+    options.duration_s = 0.5;
+    options.accuracy = 1e-8;
+    test::EnergyBalanceWatch watch(simbody);
+    double semi_active = 0.0, previous_power = 0.0, previous_time = 0.0, largest_current = 0.0;
+    bool dissipative = true;
+    simulateSimbody(simbody, options, [&](const SimTK::State& s) {
+      watch(s);
+      double power = 0.0;
+      for (int d = 0; d < simbody.getNumDampers(); ++d) {
+        const ElementOutput out = simbody.getDamper(d).getOutput(s);
+        dissipative = dissipative && out.upper_force_N * out.elongation_rate_m_s <= 0.0;
+        power += out.dissipated_power_W;
+        largest_current = std::max(largest_current, simbody.getDamper(d).getCurrent(s));
+      }
+      semi_active += 0.5 * (power + previous_power) * (s.getTime() - previous_time);
+      previous_power = power, previous_time = s.getTime();
+      for (int d = 0; d < simbody.getNumDampers(); d += 2) {  // left, then right (file order)
+        const double left = simbody.getDamper(d).getRequiredForce(s);
+        const double right = simbody.getDamper(d + 1).getRequiredForce(s);
+        if (left != 0.0 && right != 0.0)  // both switched on (each side has its own dL')
+          side_difference[roll] = std::max(side_difference[roll], std::abs(left - right));
+      }
+    });
+    EXPECT_TRUE(dissipative) << roll;
+    EXPECT_GT(largest_current, 0.1) << roll;
+    EXPECT_GT(semi_active, 0.01 * watch.getDissipated()) << roll;
+    EXPECT_TRUE(watch.isDissipationMonotonic()) << roll;
+    EXPECT_LT(watch.getWorstImbalance(), 1e-6 * watch.getLargestWork())
+        << roll << ": " << watch.getWorstImbalance() << " J of " << watch.getLargestWork() << " J";
+  }
+  EXPECT_EQ(side_difference[0], 0.0);
+  EXPECT_GT(side_difference[1], 10.0);  // N
 }
 
 }  // namespace
