@@ -3,7 +3,7 @@
 // ones (SkyHook sampled every 1 ms, ORE B176 low at 230 km/h). The counter "realtime_factor" is
 // simulated seconds per wall-clock second. Also: the cost of one Simbody realization and one
 // state-space step, to say where the time goes; and the planes of the Manchester vehicle
-// (vertical, lateral, 3d) on both engines.
+// (vertical, lateral, 3d) on both engines, and the 3-D coach passive and controlled.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -114,35 +114,70 @@ void BM_Controlled(benchmark::State& state) {
                  (controlled ? " skyhook 1 ms" : " passive") + ", ORE B176 low, 230 km/h");
 }
 
+// ERRI B176 low (seed 1) under `vehicle` at `speed`: its vertical profile, alignment and
+// cross-level (each plane takes its own), the lateral track with its 50 m lead.
+struct Erri176Track {
+  Erri176Track(const VehicleDescription& vehicle, double speed)
+      : vertical(makeRandomTrack(findTrackSpectrum("ore-b176-low"), ProfileSynthesis{}), speed,
+                 calcWheelsetOffsets(vehicle)),
+        lateral(
+            synthesizeLateralTrack(findLateralTrackSpectrum("ore-b176-low"), ProfileSynthesis{})),
+        alignment(std::make_shared<TabulatedProfile>(lateral.alignment), speed,
+                  calcWheelsetOffsets(vehicle), 50.0),
+        cross_level(std::make_shared<TabulatedProfile>(lateral.cross_level), speed,
+                    calcWheelsetOffsets(vehicle), 50.0),
+        track{&vertical, &alignment, &cross_level, speed} {}
+  ProfileExcitation vertical;
+  LateralTrack lateral;
+  ProfileExcitation alignment, cross_level;
+  TrackExcitation track;
+};
+
+Plane getPlaneArgument(int64_t argument) {
+  return argument == 0 ? Plane::kVertical : argument == 1 ? Plane::kLateral : Plane::k3d;
+}
+
 // The planes (issue 20), passive, on the Manchester vehicle: argument 0 the engine (0
-// state-space, 1 Simbody), 1 the plane (0 vertical, 1 lateral, 2 3d). ERRI B176 low (seed 1) at
-// 230 km/h: its vertical profile, alignment and cross-level (each plane takes its own), 2 s, a
-// fresh history per run.
+// state-space, 1 Simbody), 1 the plane (0 vertical, 1 lateral, 2 3d). ERRI B176 low at 230 km/h,
+// 2 s, a fresh history per run.
 void BM_Planes(benchmark::State& state) {
   const EngineKind kind = state.range(0) == 0 ? EngineKind::kStateSpace : EngineKind::kSimbody;
-  const Plane plane = state.range(1) == 0   ? Plane::kVertical
-                      : state.range(1) == 1 ? Plane::kLateral
-                                            : Plane::k3d;
+  const Plane plane = getPlaneArgument(state.range(1));
   const VehicleDescription vehicle =
       loadVehicle(std::string(RAILSIM_SOURCE_DIR) + "/models/manchester_benchmark_1.urdf");
   const std::unique_ptr<Engine> engine = makeEngine(kind, VehicleLayout(vehicle, false, plane));
-  const double speed = 230.0 / 3.6;
-  const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
-  const ProfileExcitation vertical(
-      makeRandomTrack(findTrackSpectrum("ore-b176-low"), ProfileSynthesis{}), speed, offsets);
-  const LateralTrack lateral =
-      synthesizeLateralTrack(findLateralTrackSpectrum("ore-b176-low"), ProfileSynthesis{});
-  const ProfileExcitation alignment(std::make_shared<TabulatedProfile>(lateral.alignment), speed,
-                                    offsets, 50.0);
-  const ProfileExcitation cross_level(std::make_shared<TabulatedProfile>(lateral.cross_level),
-                                      speed, offsets, 50.0);
-  const TrackExcitation track{&vertical, &alignment, &cross_level, speed};
+  const Erri176Track erri(vehicle, 230.0 / 3.6);
   const SimulationOptions options = makeOptions(kDuration_s, 1e-3);
-  for (auto _ : state) benchmark::DoNotOptimize(engine->simulate(track, options));
+  for (auto _ : state) benchmark::DoNotOptimize(engine->simulate(erri.track, options));
   state.counters["realtime_factor"] =
       benchmark::Counter(kDuration_s * state.iterations(), benchmark::Counter::kIsRate);
   state.SetLabel(std::string(getEngineName(kind)) + " Manchester " + getPlaneName(plane) +
                  ", ERRI B176 low, 230 km/h");
+}
+
+// The 3-D coach (models/config1_3d.urdf, the issue's speed goals): argument 0 the engine, 1 the
+// plane (0 vertical, 2 3d), 2 passive (0) or SkyHook on its 8 dampers sampled every 1 ms (1).
+// ERRI B176 low at 230 km/h, 2 s.
+void BM_Coach3d(benchmark::State& state) {
+  const EngineKind kind = state.range(0) == 0 ? EngineKind::kStateSpace : EngineKind::kSimbody;
+  const Plane plane = getPlaneArgument(state.range(1));
+  const bool controlled = state.range(2) == 1;
+  const VehicleDescription vehicle =
+      loadVehicle(std::string(RAILSIM_SOURCE_DIR) + "/models/config1_3d.urdf");
+  const std::unique_ptr<Engine> engine =
+      makeEngine(kind, VehicleLayout(vehicle, controlled, plane));
+  const Erri176Track erri(vehicle, 230.0 / 3.6);
+  ControlOptions control;
+  control.plugin = ControllerPlugin::load("skyhook", RAILSIM_PLUGIN_DIR);
+  control.parameters = control.plugin->resolveParameters({});
+  const SimulationOptions options = makeOptions(kDuration_s, 1e-3);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        engine->simulate(erri.track, options, controlled ? &control : nullptr));
+  state.counters["realtime_factor"] =
+      benchmark::Counter(kDuration_s * state.iterations(), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(getEngineName(kind)) + " config1_3d " + getPlaneName(plane) +
+                 (controlled ? " skyhook 1 ms" : " passive") + ", ERRI B176 low, 230 km/h");
 }
 
 void BM_SimbodyRealizeAcceleration(benchmark::State& state) {
@@ -188,6 +223,7 @@ BENCHMARK(BM_StateSpace)->ArgsProduct({{1, 2}, {0, 1}, {0, 1}})->Unit(benchmark:
 BENCHMARK(BM_Simbody)->ArgsProduct({{1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Controlled)->ArgsProduct({{0, 1}, {1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Planes)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Coach3d)->ArgsProduct({{0, 1}, {0, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimbodyRealizeAcceleration)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StateSpaceStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_InputEvaluation)->Arg(0)->Arg(1);

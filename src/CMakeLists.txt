@@ -33,6 +33,7 @@ add_library(railsim_core STATIC
   statespace/state_space_engine.cpp
   statespace/linear_model.cpp
   statespace/linear_simulator.cpp
+  statespace/linear_model_engine.cpp
   analysis/frequency_response.cpp
   analysis/engine_comparison.cpp
   analysis/real_fft.cpp

@@ -125,22 +125,15 @@ LateralTrackInput makeLateralTrack(const Arguments& args, Plane plane) {
 }
 
 // --plane lateral|3d: runs of the lateral plane (on ERRI B176's alignment and cross-level) or of
-// the coupled 3-D vehicle (the vertical plane's track and the lateral one); controlled on the
-// Simbody engine.
+// the coupled 3-D vehicle (the vertical plane's track and the lateral one), passive or controlled.
 int simulatePlanes(const Arguments& args, Plane plane, EngineKind engine,
                    const SimulationOptions& options, const std::vector<double>& speeds,
                    const std::vector<std::string>& csv_paths,
                    const std::vector<std::string>& mat_paths, std::ostream& out) {
   const std::string plane_name = getPlaneName(plane);
   const std::optional<ControlOptions> control = getControlOptions(args);
-  if (control && engine == EngineKind::kStateSpace)
-    throw UsageError("--controller: the state-space engine runs the " + plane_name +
-                     " plane passive (a controlled run there: --engine simbody)");
-  if (args.has("--substeps"))
-    throw UsageError(
-        "--substeps: an option of the vertical plane's controlled state-space "
-        "runs, not of the " +
-        plane_name + " plane");
+  if (args.has("--substeps") && !control)
+    throw UsageError("--substeps: an option of controlled runs (with --controller)");
   if (plane == Plane::kLateral) {
     for (const char* option : {"--modes", "--lead-in", "--track-scale", "--wavelength",
                                "--amplitude", "--height", "--ramp", "--lateral-track"})

@@ -6,6 +6,7 @@
 
 #include "model/semi_active_damper.h"
 #include "statespace/discretisation.h"
+#include "statespace/linear_simulator.h"
 #include "statespace/output_map.h"
 
 namespace railsim {
@@ -53,19 +54,62 @@ class SmallLu {
 
 }  // namespace
 
-ControlledStateMatrices calcControlledStateMatrices(const StateSpaceModel& model,
+ControlledPlant makeControlledPlant(const StateSpaceModel& model, double step_s) {
+  ControlledPlant plant;
+  plant.layout = &model.getLayout();
+  plant.a = model.getA();
+  plant.b = model.getBC();
+  plant.b_f = model.getBF();
+  plant.outputs = calcOutputMap(model, step_s);
+  const std::vector<int>& elements = model.getControlledElements();
+  const int d = static_cast<int>(elements.size()), n_x = model.getLayout().getNumCoordinates();
+  plant.elongation.resize(d, n_x), plant.upper.resize(d, n_x), plant.lower.resize(d, n_x);
+  for (int j = 0; j < d; ++j) {
+    plant.elongation.row(j) = model.getElongationJacobian().row(elements[j]);
+    plant.upper.row(j) = model.getEndJacobian(elements[j], true);
+    plant.lower.row(j) = model.getEndJacobian(elements[j], false);
+  }
+  return plant;
+}
+
+ControlledPlant makeControlledPlant(const LinearModel& model, double speed_m_s, double step_s) {
+  const VehicleLayout& layout = model.getLayout();
+  ControlledPlant plant;
+  plant.layout = &layout;
+  plant.a = model.calcA(speed_m_s);
+  plant.b = model.calcB(speed_m_s);
+  plant.b_f = model.calcBF();
+  plant.outputs = calcLinearOutputMap(model, speed_m_s, step_s);
+  const int d = static_cast<int>(layout.getSemiActiveDampers().size());
+  const int n_x = layout.getNumCoordinates();
+  const auto toRow = [](const std::vector<double>& row) {
+    return Eigen::Map<const Eigen::RowVectorXd>(row.data(), static_cast<Eigen::Index>(row.size()));
+  };
+  plant.elongation = Eigen::MatrixXd::Zero(d, n_x);
+  plant.upper.resize(d, n_x), plant.lower.resize(d, n_x);
+  for (const LinearComponent& c : layout.getComponents())
+    if (c.damper >= 0) plant.elongation.row(c.damper) = toRow(c.row);
+  const std::vector<int> elements = layout.getControlledElements();
+  for (int j = 0; j < d; ++j) {
+    plant.upper.row(j) = toRow(layout.getEnd(elements[j], true).jacobian[2]);
+    plant.lower.row(j) = toRow(layout.getEnd(elements[j], false).jacobian[2]);
+  }
+  return plant;
+}
+
+ControlledStateMatrices calcControlledStateMatrices(const ControlledPlant& plant,
                                                     const std::vector<double>& time_constants_s) {
-  const int n = model.getNumStates(), d = static_cast<int>(model.getControlledElements().size());
+  const int n = static_cast<int>(plant.a.rows()), d = static_cast<int>(plant.b_f.cols());
   if (static_cast<int>(time_constants_s.size()) != d)
     throw std::invalid_argument("one time constant per controlled element expected");
   ControlledStateMatrices m;
   m.a = Eigen::MatrixXd::Zero(n + d, n + d);
-  m.a.topLeftCorner(n, n) = model.getA();
-  m.b_c = Eigen::MatrixXd::Zero(n + d, model.getBC().cols());
-  m.b_c.topRows(n) = model.getBC();
+  m.a.topLeftCorner(n, n) = plant.a;
+  m.b_c = Eigen::MatrixXd::Zero(n + d, plant.b.cols());
+  m.b_c.topRows(n) = plant.b;
   m.b_i = Eigen::MatrixXd::Zero(n + d, d);
   m.b_f = Eigen::MatrixXd::Zero(n + d, d);
-  m.b_f.topRows(n) = model.getBF();
+  m.b_f.topRows(n) = plant.b_f;
   for (int j = 0; j < d; ++j) {
     m.a(n + j, n + j) = -1.0 / time_constants_s[j];  // D (4.2.3)
     m.b_i(n + j, j) = 1.0 / time_constants_s[j];     // D_R
@@ -73,19 +117,20 @@ ControlledStateMatrices calcControlledStateMatrices(const StateSpaceModel& model
   return m;
 }
 
-ControlledStateSpaceSimulator::ControlledStateSpaceSimulator(const StateSpaceModel& model,
+ControlledStateSpaceSimulator::ControlledStateSpaceSimulator(const ControlledPlant& plant,
                                                              const SampledControl& control,
                                                              double output_interval_s, int substeps)
-    : model_(model),
+    : plant_(plant),
       output_interval_s_(output_interval_s),
       step_s_(output_interval_s / substeps),
       substeps_(substeps) {
   if (!(output_interval_s > 0.0) || substeps < 1)
     throw std::invalid_argument("the state-space step must be > 0");
   const double step_s = step_s_;
-  n_v_ = model.getNumStates();
-  n_d_ = static_cast<int>(model.getControlledElements().size());
-  n_c_ = model.getLayout().getNumConstrained();
+  n_v_ = static_cast<int>(plant.a.rows());
+  n_d_ = static_cast<int>(plant.b_f.cols());
+  n_c_ = plant.layout->getNumConstrained();
+  n_u_ = static_cast<int>(plant.b.cols());
   if (n_d_ != control.getNumDampers())
     throw std::invalid_argument("the control and the model have different dampers");
   // SampledControl has put the sample time on the output grid.
@@ -105,7 +150,7 @@ ControlledStateSpaceSimulator::ControlledStateSpaceSimulator(const StateSpaceMod
       throw ControllerSetupError(what.str());
     }
   }
-  const ControlledStateMatrices c = calcControlledStateMatrices(model, tau);
+  const ControlledStateMatrices c = calcControlledStateMatrices(plant, tau);
   const int n = n_v_ + n_d_, m = static_cast<int>(c.b_c.cols()), d = n_d_;
   Eigen::MatrixXd b(n, m + 2 * d);
   b << c.b_c, c.b_i, c.b_f;
@@ -116,30 +161,27 @@ ControlledStateSpaceSimulator::ControlledStateSpaceSimulator(const StateSpaceMod
       hermite_f.leftCols(2 * d);
   g_next_ = hermite_f.rightCols(2 * d);
 
-  // Damper kinematics over s = {v; I} and u_C = {z_C'; z_C}: dL = Lambda x, dL' = Lambda x',
-  // the ends' rates J x', with x = {z_C; x_F}; dL'' = Lambda x'' with x_F'' from the A, B_C and
-  // B_F rows and z_C'' = (h z_C'') / h.
-  const int n_f = model.getNumFree();
+  // Damper kinematics over s = {v; I} and u = {x_C'; x_C; ...}: dL = Lambda x, dL' = Lambda x',
+  // the ends' rates J x', with x = {x_C; x_F}; dL'' = Lambda x'' with x_F'' from the A, B and
+  // B_F rows and x_C'' = (h x_C'') / h.
+  const int n_f = plant.layout->getNumFree();  // v = {x_F'; x_F; y}
   measure_ = Eigen::MatrixXd::Zero(4 * d, n + m);
   Eigen::MatrixXd acc_state = Eigen::MatrixXd::Zero(d, n);
   Eigen::MatrixXd acc_input = Eigen::MatrixXd::Zero(d, 2 * m);
   Eigen::MatrixXd acc_force = Eigen::MatrixXd::Zero(d, d);
-  const std::vector<int>& elements = model.getControlledElements();
   for (int j = 0; j < d; ++j) {
-    const Eigen::RowVectorXd lambda = model.getElongationJacobian().row(elements[j]);
-    const Eigen::RowVectorXd rows[4] = {lambda, lambda, model.getEndJacobian(elements[j], true),
-                                        model.getEndJacobian(elements[j], false)};
+    const Eigen::RowVectorXd lambda = plant.elongation.row(j);
+    const Eigen::RowVectorXd rows[4] = {lambda, lambda, plant.upper.row(j), plant.lower.row(j)};
     for (int r = 0; r < 4; ++r) {
       const bool position = r == 0;
-      const int free_block = position ? model.displacementOffset() : model.velocityOffset();
-      measure_.row(4 * j + r).segment(free_block, n_f) = rows[r].tail(n_f);
+      measure_.row(4 * j + r).segment(position ? n_f : 0, n_f) = rows[r].tail(n_f);
       measure_.row(4 * j + r).segment(n + (position ? n_c_ : 0), n_c_) = rows[r].head(n_c_);
     }
     const Eigen::RowVectorXd lambda_f = lambda.tail(n_f);
-    acc_state.row(j).head(n_v_) = lambda_f * model.getA().topRows(n_f);
-    acc_input.row(j).head(m) = lambda_f * model.getBC().topRows(n_f);
+    acc_state.row(j).head(n_v_) = lambda_f * plant.a.topRows(n_f);
+    acc_input.row(j).head(m) = lambda_f * plant.b.topRows(n_f);
     acc_input.row(j).segment(m, n_c_) = lambda.head(n_c_) / step_s;
-    acc_force.row(j) = lambda_f * model.getBF().topRows(n_f);
+    acc_force.row(j) = lambda_f * plant.b_f.topRows(n_f);
   }
   kin_state_.resize(2 * d, n);
   kin_input_ = Eigen::MatrixXd::Zero(2 * d, 2 * m);
@@ -153,18 +195,18 @@ ControlledStateSpaceSimulator::ControlledStateSpaceSimulator(const StateSpaceMod
   kin_force_.bottomRows(d) = acc_force;
   kin_next_ = kin_state_ * g_next_;
   kin_next_.leftCols(d) += kin_force_;
-  output_map_ = calcOutputMap(model, step_s);
 }
 
-void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitation,
+void ControlledStateSpaceSimulator::simulate(const TrackExcitation& track,
                                              const SimulationOptions& options,
                                              SampledControl& control, TimeHistory& history) const {
   if (std::abs(options.output_interval_s - output_interval_s_) > 1e-12 * output_interval_s_)
     throw std::invalid_argument("the state-space engine records at the interval it was built for");
-  const VehicleLayout& layout = model_.getLayout();
+  const VehicleLayout& layout = *plant_.layout;
+  const Eigen::MatrixXd& output_map = plant_.outputs;
   const std::vector<Channel>& channels = layout.getChannels();
   history.names = layout.getChannelNames();
-  const int n = n_v_ + n_d_, m = 2 * n_c_, d = n_d_, n_f = model_.getNumFree();
+  const int n = n_v_ + n_d_, m = n_u_, d = n_d_, n_f = layout.getNumFree();
   const long records = std::lround(options.duration_s / output_interval_s_);
   history.columns.resize(channels.size());
   for (std::vector<double>& column : history.columns) column.resize(records + 1);
@@ -174,9 +216,9 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
   const int uf = n + 4 * m + d;  // u_F,k in p, then h u_F,k'
   Eigen::VectorXd p = Eigen::VectorXd::Zero(n + 4 * m + 3 * d), q(n_v_ + 2 * m + d);
   Eigen::VectorXd base(n), next(2 * d), residual(2 * d), kin(2 * d), kin0(2 * d);
-  Eigen::VectorXd sample(output_map_.rows()), kinematics(4 * d), su(n + m);
+  Eigen::VectorXd sample(output_map.rows()), kinematics(4 * d), su(n + m);
   SmallLu lu(2 * d);
-  std::vector<double> x(n_c_ + n_f), rates(n_c_ + n_f);  // the layout's x = {z_C; x_F}, x'
+  std::vector<double> x(n_c_ + n_f), rates(n_c_ + n_f);  // the layout's x = {x_C; x_F}, x'
   std::vector<DamperKinematics> dampers(d);
   const double h = step_s_, kpc = control.getKpc();
   std::vector<double> inverse_tau(d);
@@ -184,10 +226,10 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
 
   // The controller at the current end of the step: measure, sample, hold I_R in p.
   const auto runController = [&](double t) {
-    for (int k = 0; k < n_c_; ++k) rates[k] = p(n + k), x[k] = p(n + n_c_ + k);  // u_C
+    for (int k = 0; k < n_c_; ++k) rates[k] = p(n + k), x[k] = p(n + n_c_ + k);  // from u
     for (int k = 0; k < n_f; ++k) {
-      x[n_c_ + k] = p(model_.displacementOffset() + k);
-      rates[n_c_ + k] = p(model_.velocityOffset() + k);
+      x[n_c_ + k] = p(n_f + k);
+      rates[n_c_ + k] = p(k);
     }
     su << p.head(n), p.segment(n, m);
     kinematics.noalias() = measure_ * su;
@@ -234,7 +276,7 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
     q.head(n_v_) = p.head(n_v_);
     q.segment(n_v_, 2 * m) = p.segment(n, 2 * m);
     q.tail(d) = p.segment(uf, d);
-    sample.noalias() = output_map_ * q;
+    sample.noalias() = output_map * q;
     history.columns[0][k] = k * output_interval_s_;
     for (size_t c = 1; c < channels.size(); ++c) {
       const int j = channels[c].index;
@@ -249,7 +291,7 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
     }
   };
 
-  calcWheelsetInput(excitation, n_c_, 0.0, h, p.segment(n, m), p.segment(n + m, m));
+  calcTrackInput(layout, track, 0.0, h, p.segment(n, m), p.segment(n + m, m));
   runController(0.0);
   setForceAtStart();
   record(0);
@@ -258,7 +300,7 @@ void ControlledStateSpaceSimulator::simulate(const WheelsetExcitation& excitatio
   RunClock clock(options);
   for (long k = 1; k <= steps; ++k) {
     const double t = k * h;
-    calcWheelsetInput(excitation, n_c_, t, h, p.segment(n + 2 * m, m), p.segment(n + 3 * m, m));
+    calcTrackInput(layout, track, t, h, p.segment(n + 2 * m, m), p.segment(n + 3 * m, m));
     base.noalias() = step_map_ * p;
     kin0.noalias() = kin_state_ * base + kin_input_ * p.segment(n + 2 * m, 2 * m);
     const double* current = base.data() + n_v_;  // the forces do not move the currents

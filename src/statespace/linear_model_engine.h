@@ -1,6 +1,7 @@
 // The state-space engine of the lateral plane and 3d behind the Engine interface: the one linear
-// model (linear_model.h) and its exact passive discretisation (linear_simulator.h). The vertical
-// plane keeps StateSpaceEngine (the thesis's model, with its controlled simulator).
+// model (linear_model.h), its exact passive discretisation (linear_simulator.h) and, with
+// semi-active dampers, the controlled simulator the vertical plane uses (controlled_simulator.h).
+// The vertical plane keeps StateSpaceEngine (the thesis's model).
 #pragma once
 
 #include <memory>
@@ -19,24 +20,13 @@ class LinearModelEngine : public Engine {
   const LinearModel& getModel() const { return model_; }
   using Engine::calcStateMatrix;
   using Engine::simulate;
-  // Passive only: a semi-active layout is std::invalid_argument (calcLinearOutputMap).
-  // The discretisation is kept across runs at the same speed and step (several tracks, one
-  // speed); not thread-safe, as StateSpaceEngine (one engine per worker).
+  // Passive runs on the exact discretisation (linear_simulator.h), kept across runs at the same
+  // speed and step (several tracks, one speed); semi-active ones on ControlledStateSpaceSimulator
+  // (controlled_simulator.h) with `control`. Not thread-safe, as StateSpaceEngine (one engine per
+  // worker).
   TimeHistory simulate(const TrackExcitation& track, const SimulationOptions& options,
-                       const ControlOptions*) const override {
-    checkSimulationOptions(options, getLayout().getChannels().size());
-    if (!simulator_ || simulator_->getSpeed() != track.speed_m_s ||
-        simulator_->getStep() != options.output_interval_s)
-      simulator_ =
-          std::make_unique<LinearSimulator>(model_, track.speed_m_s, options.output_interval_s);
-    return simulator_->simulate(track, options);
-  }
-  Eigen::MatrixXd calcStateMatrix(double speed_m_s) const override {
-    if (!getLayout().isSemiActive()) return model_.calcA(speed_m_s);
-    const VehicleLayout& l = getLayout();
-    return LinearModel(VehicleLayout(l.getVehicle(), false, l.getPlane(), l.getWeightTerms()))
-        .calcA(speed_m_s);
-  }
+                       const ControlOptions* control) const override;
+  Eigen::MatrixXd calcStateMatrix(double speed_m_s) const override;
 
  private:
   LinearModel model_;

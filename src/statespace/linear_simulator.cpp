@@ -20,10 +20,21 @@ int findWheelset(const VehicleLayout& layout, int body) {
   throw std::logic_error("a constrained coordinate off the wheelsets");
 }
 
-// u = {x_C'; x_C; y_a} and h u' at time t, from the track (a null profile: level).
-void calcInput(const VehicleLayout& layout, const TrackExcitation& track, int n_a, double t,
-               double h, Eigen::Ref<Eigen::VectorXd> u, Eigen::Ref<Eigen::VectorXd> h_udot) {
+// The element's vertical component that carries its force (its pair's mean), or null.
+const LinearComponent* findVerticalComponent(const VehicleLayout& layout, int element) {
+  for (const LinearComponent& c : layout.getComponents())
+    if (c.element == element && c.direction == LinearComponent::Direction::kVertical &&
+        !c.antisymmetric)
+      return &c;
+  return nullptr;
+}
+
+}  // namespace
+
+void calcTrackInput(const VehicleLayout& layout, const TrackExcitation& track, double t, double h,
+                    Eigen::Ref<Eigen::VectorXd> u, Eigen::Ref<Eigen::VectorXd> h_udot) {
   const int n_c = layout.getNumConstrained();
+  const int n_a = static_cast<int>(u.size()) - 2 * n_c;
   for (int k = 0; k < n_c; ++k) {
     const Coordinate& c = layout.getConstrainedCoordinates()[k];
     const WheelsetExcitation* profile =
@@ -39,24 +50,12 @@ void calcInput(const VehicleLayout& layout, const TrackExcitation& track, int n_
   }
 }
 
-// The element's vertical component that carries its force (its pair's mean), or null.
-const LinearComponent* findVerticalComponent(const VehicleLayout& layout, int element) {
-  for (const LinearComponent& c : layout.getComponents())
-    if (c.element == element && c.direction == LinearComponent::Direction::kVertical &&
-        !c.antisymmetric)
-      return &c;
-  return nullptr;
-}
-
-}  // namespace
-
 Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, double step_s) {
   const VehicleLayout& layout = model.getLayout();
-  if (layout.isSemiActive())
-    throw std::invalid_argument(
-        "the state-space engine runs the lateral plane and 3d passive (no controller yet)");
   const int n_c = layout.getNumConstrained(), n_f = model.getNumFree();
-  const int n_v = model.getNumStates(), n_u = model.getNumInputs(), n_q = n_v + 2 * n_u;
+  const int n_d = static_cast<int>(layout.getSemiActiveDampers().size());
+  const int n_v = model.getNumStates(), n_u = model.getNumInputs(), uf = n_v + 2 * n_u;
+  const int n_q = uf + n_d;
   const Eigen::MatrixXd a = model.calcA(speed_m_s), b = model.calcB(speed_m_s);
   // x = {x_C; x_F}, its rate and its acceleration over q = [v; u; h u'].
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n_c + n_f, n_q);
@@ -68,6 +67,10 @@ Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, 
   xddot.topRows(n_c).middleCols(n_v + n_u, n_c).setIdentity() /= step_s;
   xddot.bottomRows(n_f).leftCols(n_v) = a.topRows(n_f);
   xddot.bottomRows(n_f).middleCols(n_v, n_u) = b.topRows(n_f);
+  if (n_d > 0) xddot.bottomRows(n_f).rightCols(n_d) = model.calcBF().topRows(n_f);
+  std::vector<const LinearComponent*> damper_component(n_d, nullptr);
+  for (const LinearComponent& c : layout.getComponents())
+    if (c.damper >= 0) damper_component[c.damper] = &c;
 
   const std::vector<Channel>& channels = layout.getChannels();
   Eigen::MatrixXd map = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(channels.size()) - 1, n_q);
@@ -102,6 +105,7 @@ Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, 
         map.row(row) = -c->damping * dl * xdot;
         if (channels[ch].kind == ChannelKind::kElementDamperForce) break;
         map.row(row) -= c->stiffness * dl * x;
+        if (c->damper >= 0) map(row, uf + c->damper) += 1.0;  // the semi-active damper's u_F
         if (c->internal_state >= 0) {
           const InternalState& s = layout.getInternalStates()[c->internal_state];
           map.row(row) -= s.upper_stiffness * dl * x;
@@ -112,12 +116,16 @@ Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, 
       case ChannelKind::kWheelsetAlignment:
         map(row, n_v + 2 * n_c + i) = 1.0;
         break;
+      case ChannelKind::kDamperForce:
+        map(row, uf + i) = 1.0;
+        break;
+      case ChannelKind::kDamperElongationRate:
+        map.row(row) = toRow(damper_component[i]->row) * xdot;
+        break;
       case ChannelKind::kDamperRequiredForce:
       case ChannelKind::kDamperRequiredCurrent:
       case ChannelKind::kDamperCurrent:
-      case ChannelKind::kDamperForce:
-      case ChannelKind::kDamperElongationRate:  // a semi-active layout, refused above
-        throw std::logic_error("a damper channel in a passive run");
+        break;  // filled by the controlled engine
     }
   }
   return map;
@@ -125,6 +133,10 @@ Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, 
 
 LinearSimulator::LinearSimulator(const LinearModel& model, double speed_m_s, double step_s)
     : model_(model), speed_m_s_(speed_m_s), step_s_(step_s) {
+  if (model.getLayout().isSemiActive())
+    throw std::invalid_argument(
+        "the linear simulator runs passive layouts (a controlled run: "
+        "ControlledStateSpaceSimulator)");
   outputs_ = calcLinearOutputMap(model, speed_m_s, step_s);
   const Discretisation d = discretise(model.calcA(speed_m_s), model.calcB(speed_m_s), step_s);
   phi_ = d.phi;
@@ -139,7 +151,6 @@ TimeHistory LinearSimulator::simulate(const TrackExcitation& track,
   if (std::abs(options.output_interval_s - h) > 1e-12 * h || track.speed_m_s != speed_m_s_)
     throw std::invalid_argument("the linear simulator runs at its own step and speed");
   const int m = model_.getNumInputs(), n_v = model_.getNumStates();
-  const int n_a = m - 2 * layout.getNumConstrained();
 
   TimeHistory history;
   history.names = layout.getChannelNames();
@@ -148,7 +159,7 @@ TimeHistory LinearSimulator::simulate(const TrackExcitation& track,
   for (std::vector<double>& column : history.columns) column.reserve(samples + 1);
   Eigen::VectorXd v = Eigen::VectorXd::Zero(n_v), next(n_v);
   Eigen::VectorXd w(4 * m);  // [u_k; h u_k'; u_k+1; h u_k+1']
-  calcInput(layout, track, n_a, 0.0, h, w.segment(0, m), w.segment(m, m));
+  calcTrackInput(layout, track, 0.0, h, w.segment(0, m), w.segment(m, m));
   Eigen::VectorXd q(n_v + 2 * m), values(outputs_.rows());
   std::vector<double> row(history.names.size());
   RunClock clock(options);
@@ -162,7 +173,7 @@ TimeHistory LinearSimulator::simulate(const TrackExcitation& track,
     for (Eigen::Index c = 0; c < values.size(); ++c) row[1 + c] = values(c);
     history.appendSample(row);
     if (k == samples) break;
-    calcInput(layout, track, n_a, t + h, h, w.segment(2 * m, m), w.segment(3 * m, m));
+    calcTrackInput(layout, track, t + h, h, w.segment(2 * m, m), w.segment(3 * m, m));
     next.noalias() = phi_ * v;
     next.noalias() += gamma_ * w;
     v.swap(next);

@@ -14,19 +14,25 @@
 
 namespace railsim {
 
-// The layout's channels after time_s as rows over q = [v; u; h u'] at speed V (h the step):
-// inputs, coordinates, accelerations (A v + B u), support points (the ends' vertical rows), each
-// element's vertical force on its upper end and its passive damper's part, the alignments.
-// Throws std::invalid_argument for a semi-active layout (its dampers' channels are the controlled
-// engine's).
+// The layout's channels after time_s as rows over q = [v; u; h u'; u_F] at speed V (h the step):
+// inputs, coordinates, accelerations (A v + B u + B_F u_F), support points (the ends' vertical
+// rows), each element's vertical force on its upper end (with its semi-active damper's u_F) and its
+// passive damper's part, the semi-active dampers' u_F and dL', the alignments. A passive layout
+// has no u_F columns; the u_R, I_R and I rows are zero (the controlled engine fills them).
 Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, double step_s);
+
+// u = {x_C'; x_C; y_a} and h u' at time t from the track, as the layout orders its constrained
+// coordinates (a wheelset's bounce from the vertical profile, its roll from the cross-level;
+// a null profile is level), then the alignment under each wheelset if u has room for it.
+void calcTrackInput(const VehicleLayout& layout, const TrackExcitation& track, double t, double h,
+                    Eigen::Ref<Eigen::VectorXd> u, Eigen::Ref<Eigen::VectorXd> h_udot);
 
 // The discretisation at one speed and step, built once (a matrix exponential of the augmented
 // system: most of a short run's time) and kept for runs on any track at that speed and step.
 class LinearSimulator {
  public:
   // `model` must outlive the simulator. Throws std::invalid_argument for a semi-active layout
-  // or a speed the contact cannot take.
+  // (ControlledStateSpaceSimulator runs those) or a speed the contact cannot take.
   LinearSimulator(const LinearModel& model, double speed_m_s, double step_s);
   double getSpeed() const { return speed_m_s_; }
   double getStep() const { return step_s_; }

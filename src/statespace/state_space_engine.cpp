@@ -23,8 +23,10 @@ TimeHistory StateSpaceEngine::simulate(const TrackExcitation& track,
   if (getLayout().isSemiActive()) {
     if (control == nullptr) throw std::invalid_argument("a semi-active run needs a controller");
     SampledControl sampled(getLayout(), *control, options.output_interval_s);
-    ControlledStateSpaceSimulator(model_, sampled, options.output_interval_s, options.substeps)
-        .simulate(excitation, options, sampled, history);
+    const ControlledPlant plant =
+        makeControlledPlant(model_, options.output_interval_s / options.substeps);
+    ControlledStateSpaceSimulator(plant, sampled, options.output_interval_s, options.substeps)
+        .simulate(track, options, sampled, history);
     requireFiniteHistory(history);
     return history;
   }

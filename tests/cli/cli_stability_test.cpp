@@ -172,10 +172,9 @@ TEST_F(CliStabilityTest, SimulateRunsTheCoupledVehicle) {
   EXPECT_EQ(shared, static_cast<int>(tv.columns.size()));
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {" --plane 3d --lateral-track bumpy", "--lateral-track: "},
-           {" --plane 3d --controller skyhook",
-            "--controller: the state-space engine runs the 3d plane passive"},
+           {" --plane 3d --controller skyhook", "no <rail:semi_active_damper>"},
            {" --plane 3d --engine simbody --controller skyhook", "no <rail:semi_active_damper>"},
-           {" --plane 3d --substeps 4", "--substeps: an option of the vertical plane's"},
+           {" --plane 3d --substeps 4", "--substeps: an option of controlled runs"},
            {" --plane lateral --lateral-track none", "--lateral-track: not an option"},
            {" --lateral-track none", "--lateral-track: an option of --plane 3d"},
            {" --plane 2d", "--plane: "}}) {
@@ -194,27 +193,29 @@ TEST_F(CliStabilityTest, SimulateRunsTheCoupledVehicle) {
       << config1.err;
 }
 
-// simulate --plane 3d --engine simbody --controller: the 3-D coach's 8 semi-active dampers, each
+// simulate --plane 3d --controller on both engines: the 3-D coach's 8 semi-active dampers, each
 // with its channels and the controller's settings in the CSV's notes.
-TEST_F(CliStabilityTest, SimulateRunsTheControlledCoupledVehicleOnSimbody) {
-  const fs::path csv = dir_ / "controlled3d.csv";
-  const test::RunResult r = run("simulate " + test::sourcePath("models/config1_3d.urdf") +
-                                " --plane 3d --engine simbody --controller skyhook --speed 230"
-                                " --track ore-b176-low --duration 0.3 --csv " +
-                                csv.string());
-  ASSERT_EQ(r.status, 0) << r.err;
-  const std::string text = test::readText(csv.string());
-  for (const char* part : {"# controller=skyhook\n", "# plane=3d\n", "# param.gain_roll=50000\n",
-                           ",damper_22_right.u_F,", ",carbody.roll,", ",wheelset_22.alignment"})
-    EXPECT_NE(text.find(part), std::string::npos) << part;
-  const MatTable table = parseCsvTable(text, csv.string());
-  int found = 0;
-  for (const auto& column : table.columns)
-    if (column.name == "damper_11_left.I") {
-      ++found;
-      EXPECT_GT(*std::max_element(column.values.begin(), column.values.end()), 0.1);
-    }
-  EXPECT_EQ(found, 1);
+TEST_F(CliStabilityTest, SimulateRunsTheControlledCoupledVehicle) {
+  for (const std::string engine : {"statespace", "simbody"}) {
+    const fs::path csv = dir_ / (engine + ".csv");
+    const test::RunResult r = run(
+        "simulate " + test::sourcePath("models/config1_3d.urdf") + " --plane 3d --engine " +
+        engine + " --controller skyhook --speed 230 --track ore-b176-low --duration 0.3 --csv " +
+        csv.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string text = test::readText(csv.string());
+    for (const char* part : {"# controller=skyhook\n", "# plane=3d\n", "# param.gain_roll=50000\n",
+                             ",damper_22_right.u_F,", ",carbody.roll,", ",wheelset_22.alignment"})
+      EXPECT_NE(text.find(part), std::string::npos) << part;
+    const MatTable table = parseCsvTable(text, csv.string());
+    int found = 0;
+    for (const auto& column : table.columns)
+      if (column.name == "damper_11_left.I") {
+        ++found;
+        EXPECT_GT(*std::max_element(column.values.begin(), column.values.end()), 0.1);
+      }
+    EXPECT_EQ(found, 1) << engine;
+  }
 }
 
 // simulate --plane lateral: the lateral channels in the CSV, the same track from the same seed on
@@ -261,8 +262,7 @@ TEST_F(CliStabilityTest, SimulateRecordsTheLateralChannels) {
       << lead_in.err;
   const test::RunResult control = run(common + " --controller skyhook");
   EXPECT_EQ(control.status, 2);
-  EXPECT_NE(control.err.find("the state-space engine runs the lateral plane passive"),
-            std::string::npos)
+  EXPECT_NE(control.err.find("has no <rail:semi_active_damper> to control"), std::string::npos)
       << control.err;
 }
 

@@ -12,6 +12,7 @@
 
 #include "model/model_loader.h"
 #include "run/engine.h"
+#include "support/controlled_run.h"
 #include "support/lateral_vehicles.h"
 
 namespace railsim {
@@ -173,6 +174,79 @@ TEST(ThreeDimensionalRunsTest, AsymmetricVehiclesRunAlikeOnBothEngines) {
     const double mm = calcEngineMismatch(v, 1e-3, &at_mm);
     EXPECT_NEAR(mm / tenth, 10.0, 0.5) << what << ": " << at_tenth << ", " << at_mm;
     EXPECT_EQ(at_tenth, at_mm) << what;
+  }
+}
+
+const VehicleDescription& getCoach3d() {
+  static const VehicleDescription v = loadVehicle(test::sourcePath("models/config1_3d.urdf"));
+  return v;
+}
+
+TimeHistory runControlled(EngineKind kind, Plane plane, const TrackExcitation& track,
+                          double amplitude, const ControlOptions& control) {
+  SimulationOptions options;
+  options.duration_s = 2.0;
+  options.amplitude_scale_m = amplitude;
+  options.accuracy = 1e-6;
+  return makeEngine(kind, VehicleLayout(getCoach3d(), true, plane))
+      ->simulate(track, options, &control);
+}
+
+// The 3-D coach's 8 semi-active dampers under SkyHook (its roll term on) on the state-space
+// engine at 1 mm: on a vertical-only track the 3-D run is the vertical plane's within 1e-9 of
+// every channel's peak, and the lateral channels stay zero (the two sides of each axle move alike,
+// so their roll terms vanish). (Simbody's controlled 3-D runs are checked against this engine in
+// ControlledRunsAgreeOnBothEngines and by their energy balance in simbody_3d_test.cpp.)
+TEST(ThreeDimensionalRunsTest, ControlledVerticalTrackGivesTheVerticalPlanesRun) {
+  const ControlOptions control = test::makeControl("skyhook", {{"reference", 1.0}});
+  const double amplitude = 1e-3;
+  const SmoothTrack profile(amplitude);
+  TrackExcitation vertical;
+  vertical.vertical = &profile;
+  vertical.speed_m_s = 30.0;
+  const TimeHistory one =
+      runControlled(EngineKind::kStateSpace, Plane::kVertical, vertical, amplitude, control);
+  const TimeHistory both =
+      runControlled(EngineKind::kStateSpace, Plane::k3d, vertical, amplitude, control);
+  const std::vector<double>& current = test::column(one, "damper_11_left.I");
+  ASSERT_GT(*std::max_element(current.begin(), current.end()), 0.1);
+  for (bool accelerations : {false, true}) {
+    std::string worst;
+    EXPECT_LT(calcSharedMismatch(one, both, accelerations, &worst), 1e-9) << worst;
+  }
+  double lateral = 0.0;
+  for (size_t c = 0; c < both.names.size(); ++c)
+    if (one.findChannel(both.names[c]) < 0)
+      for (double x : both.columns[c]) lateral = std::max(lateral, std::abs(x));
+  EXPECT_LT(lateral, 1e-12 * amplitude);  // rounding (7e-17 m here)
+}
+
+// Both engines' controlled 3-D runs of the coach on a track with every irregularity at 10 um
+// (alignment 20 um, cross-level 10 urad), SkyHook on the dampers' upper ends: every channel but
+// the held u_R and I_R within 1e-4 of its peak (measured 3.6e-5 in a damper's current, 3.1e-5 in
+// the carbody's second bending acceleration). They differ by the second-order terms the
+// linear model leaves out (as the passive runs above) and by the switching they cause: a damper
+// that switches one sample later on one engine holds another I_R for a millisecond, which the
+// held channels show in full (6.5e-4 of I_R's range here, 1 at 1 mm).
+TEST(ThreeDimensionalRunsTest, ControlledRunsAgreeOnBothEngines) {
+  const ControlOptions control = test::makeControl("skyhook", {{"reference", 1.0}});
+  const double amplitude = 1e-5;
+  const SmoothTrack profile(amplitude), alignment(2 * amplitude), cross_level(amplitude);
+  const TrackExcitation track{&profile, &alignment, &cross_level, 30.0};
+  TimeHistory linear =
+      runControlled(EngineKind::kStateSpace, Plane::k3d, track, amplitude, control);
+  TimeHistory simbody = runControlled(EngineKind::kSimbody, Plane::k3d, track, amplitude, control);
+  for (TimeHistory* h : {&linear, &simbody})
+    for (size_t c = h->names.size(); c-- > 0;) {
+      const std::string& name = h->names[c];
+      if (name.find(".u_R") != std::string::npos || name.find(".I_R") != std::string::npos) {
+        h->names.erase(h->names.begin() + c);
+        h->columns.erase(h->columns.begin() + c);
+      }
+    }
+  for (bool accelerations : {false, true}) {
+    std::string worst;
+    EXPECT_LT(calcSharedMismatch(linear, simbody, accelerations, &worst), 1e-4) << worst;
   }
 }
 

@@ -31,7 +31,8 @@ TEST_P(ControlledStateMatricesTest, HaveTheBlocksOfEq424And425) {
   ASSERT_EQ(model.getControlledElements().size(), 4u);
   // A different tau per damper, so that a permuted diagonal would show.
   const std::vector<double> tau = {0.01, 0.02, 0.025, 0.04};
-  const ControlledStateMatrices m = calcControlledStateMatrices(model, tau);
+  const ControlledStateMatrices m =
+      calcControlledStateMatrices(makeControlledPlant(model, 1e-3), tau);
   const int n = model.getNumStates(), d = 4, total = GetParam().states;
   ASSERT_EQ(n + d, total);
   ASSERT_EQ(m.a.rows(), total);
