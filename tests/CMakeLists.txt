@@ -102,6 +102,17 @@ foreach(config config1 config2)
   endforeach()
 endforeach()
 
+# The planes (issue 20, item 8): the shipped 3-D vehicles in 3d, passive, and the 3-D coach under
+# SkyHook on its 8 dampers.
+foreach(config config1_3d manchester_benchmark_1)
+  add_test(NAME validate_${config}_3d
+           COMMAND railsim validate models/${config}.urdf --plane 3d
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+add_test(NAME validate_config1_3d_3d_skyhook
+         COMMAND railsim validate models/config1_3d.urdf --plane 3d --controller skyhook
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The shipped chapter-5 studies (state-space engine) and the K_PC sweep: each prints its tables and
 # writes its CSVs into the build tree.
 foreach(study section_5_1 section_5_2 section_5_3 section_5_4 kpc_sweep_5_1)

@@ -1,10 +1,14 @@
 // railsim validate: the Simbody engine against the state-space model, three ways (eigenvalues,
 // harmonic steady state, time histories), with pass/fail limits; exit status 0 only if all hold.
-// With --controller, the two controlled engines against each other on a random track.
+// With --controller, the two controlled engines against each other on a random track. With
+// --plane lateral|3d, the Simbody vehicle against the one linear model (eigenvalues at three
+// speeds, histories in the small-amplitude limit), passive or controlled.
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <memory>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -17,6 +21,7 @@
 #include "cli/run_options.h"
 #include "model/model_loader.h"
 #include "run/engine.h"
+#include "run/plane.h"
 #include "statespace/state_space_model.h"
 #include "track/track_profile.h"
 #include "track/track_spectrum.h"
@@ -184,6 +189,33 @@ bool checkHistories(const StateSpaceModel& model, const VehicleDescription& vehi
   return worst_all <= ValidateLimits::kHistory;
 }
 
+// The largest relative difference of `reference` and `other` over every channel, printed.
+double printWorstChannel(const TimeHistory& reference, const TimeHistory& other, double limit,
+                         const char* what, std::ostream& out) {
+  const std::vector<ChannelDifference> diffs = compareHistories(reference, other);
+  const auto worst = std::max_element(diffs.begin(), diffs.end(), [](auto& l, auto& r) {
+    return l.relative_difference < r.relative_difference;
+  });
+  out << "  " << what << ": worst channel " << worst->channel << ", peak "
+      << scientific(worst->peak) << ", max |Simbody - state-space| / peak "
+      << scientific(worst->relative_difference) << " (limit " << scientific(limit)
+      << "): " << verdict(worst->relative_difference <= limit) << "\n";
+  return worst->relative_difference;
+}
+
+// The controlled limit on the coordinates' RMS, printed; true when it holds.
+bool printCoordinateRms(const VehicleLayout& layout, const TimeHistory& reference,
+                        const TimeHistory& other, std::ostream& out) {
+  std::vector<std::string> coordinates;
+  for (const Coordinate& c : layout.getFreeCoordinates()) coordinates.push_back(c.name);
+  const RmsDifference rms = findWorstRmsDifference(reference, other, coordinates);
+  out << "  coordinate RMS: worst " << rms.channel << ", relative difference "
+      << scientific(rms.relative_difference) << " (limit "
+      << scientific(ValidateLimits::kControlledRms)
+      << "): " << verdict(rms.relative_difference <= ValidateLimits::kControlledRms) << "\n";
+  return rms.relative_difference <= ValidateLimits::kControlledRms;
+}
+
 // Both controlled engines on the same random track: every channel's history against its peak and
 // every coordinate's RMS (the controller sees each engine's own measurements, so a difference
 // that flipped a switching decision would show here).
@@ -204,37 +236,120 @@ bool checkControlledHistories(const VehicleDescription& vehicle, const ControlOp
   out << "Controlled engines, \"" << control.plugin->getName() << "\" at K_PC " << control.kpc
       << ", sampled every " << control.sample_time_s * 1e3
       << " ms: ORE B176 low (seed 1), 130 km/h, 10 s, recorded every 1 ms\n";
-  const std::vector<ChannelDifference> diffs = compareHistories(reference, other);
-  const auto worst = std::max_element(diffs.begin(), diffs.end(), [](auto& l, auto& r) {
-    return l.relative_difference < r.relative_difference;
-  });
-  out << "  time histories: worst channel " << worst->channel << ", peak "
-      << scientific(worst->peak) << ", max |Simbody - state-space| / peak "
-      << scientific(worst->relative_difference) << " (limit "
-      << scientific(ValidateLimits::kControlledHistory)
-      << "): " << verdict(worst->relative_difference <= ValidateLimits::kControlledHistory) << "\n";
-  std::vector<std::string> coordinates;
-  for (const Coordinate& c : layout.getFreeCoordinates()) coordinates.push_back(c.name);
-  const RmsDifference rms = findWorstRmsDifference(reference, other, coordinates);
-  out << "  coordinate RMS: worst " << rms.channel << ", relative difference "
-      << scientific(rms.relative_difference) << " (limit "
-      << scientific(ValidateLimits::kControlledRms)
-      << "): " << verdict(rms.relative_difference <= ValidateLimits::kControlledRms) << "\n\n";
-  return worst->relative_difference <= ValidateLimits::kControlledHistory &&
-         rms.relative_difference <= ValidateLimits::kControlledRms;
+  const bool history_ok =
+      printWorstChannel(reference, other, ValidateLimits::kControlledHistory, "time histories",
+                        out) <= ValidateLimits::kControlledHistory;
+  const bool rms_ok = printCoordinateRms(layout, reference, other, out);
+  out << "\n";
+  return history_ok && rms_ok;
+}
+
+// --plane lateral|3d: the Simbody vehicle against the one linear model in the small-amplitude
+// limit, where its exact kinematics meet the linear model's (their second-order difference grows
+// with the amplitude: docs/validation.md). Eigenvalues at three speeds; time histories on a
+// track with every irregularity of the plane at 1 um (alignment 2 um, cross-level 1 urad) at
+// 100 km/h; with a controller, both controlled engines on it.
+constexpr double kPlaneAmplitude_m = 1e-6;
+
+struct PlaneTrack {
+  PlaneTrack(const VehicleDescription& vehicle, Plane plane, double speed_m_s)
+      : vertical(std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
+                     speed_m_s / 0.5, speed_m_s / 60.0, 24, kPlaneAmplitude_m)),
+                 speed_m_s, calcWheelsetOffsets(vehicle)),
+        alignment(std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
+                      speed_m_s / 0.4, speed_m_s / 20.0, 17, 2 * kPlaneAmplitude_m)),
+                  speed_m_s, calcWheelsetOffsets(vehicle)),
+        cross_level(std::make_shared<SumOfSinesProfile>(SumOfSinesProfile::makeBroadband(
+                        speed_m_s / 0.45, speed_m_s / 25.0, 19, kPlaneAmplitude_m)),
+                    speed_m_s, calcWheelsetOffsets(vehicle)) {
+    track.vertical = hasVerticalMotion(plane) ? &vertical : nullptr;
+    track.alignment = &alignment;
+    track.cross_level = &cross_level;
+    track.speed_m_s = speed_m_s;
+  }
+  ProfileExcitation vertical, alignment, cross_level;
+  TrackExcitation track;
+};
+
+bool validatePlane(const VehicleDescription& vehicle, Plane plane,
+                   const std::optional<ControlOptions>& control, std::ostream& out) {
+  const char* plane_name = getPlaneName(plane);
+  const VehicleLayout passive(vehicle, false, plane);
+  bool pass = true;
+  if (!control) {
+    const std::unique_ptr<Engine> linear = makeEngine(EngineKind::kStateSpace, passive);
+    const std::unique_ptr<Engine> simbody = makeEngine(EngineKind::kSimbody, passive);
+    out << "Eigenvalues [1/s]: the linear model against Simbody linearized numerically\n";
+    for (double speed_kmh : {50.0, 100.0, 200.0}) {
+      const std::vector<EigenvalueMatch> matches =
+          matchEigenvalues(linear->calcStateMatrix(speed_kmh / 3.6).eigenvalues(),
+                           simbody->calcStateMatrix(speed_kmh / 3.6).eigenvalues());
+      const auto worst = std::max_element(matches.begin(), matches.end(), [](auto& l, auto& r) {
+        return l.relative_difference < r.relative_difference;
+      });
+      pass = pass && worst->relative_difference <= ValidateLimits::kEigenvalue;
+      out << "  " << std::setw(5) << formatNumber(speed_kmh) << " km/h: " << matches.size()
+          << " eigenvalues (Im >= 0), worst " << std::fixed << std::setprecision(4)
+          << worst->reference.real() << std::showpos << worst->reference.imag() << "j"
+          << std::noshowpos << std::defaultfloat << ", relative difference "
+          << scientific(worst->relative_difference) << " (limit "
+          << scientific(ValidateLimits::kEigenvalue)
+          << "): " << verdict(worst->relative_difference <= ValidateLimits::kEigenvalue) << "\n";
+    }
+    out << "\n";
+  }
+  const PlaneTrack input(vehicle, plane, kSpeed_m_s);
+  SimulationOptions options;
+  options.duration_s = control ? 4.0 : 2.0;
+  options.amplitude_scale_m = kPlaneAmplitude_m;
+  options.accuracy =
+      control ? ValidateLimits::kControlledAccuracy : ValidateLimits::kHistoryAccuracy;
+  const VehicleLayout layout(vehicle, control.has_value(), plane);
+  const ControlOptions* c = control ? &*control : nullptr;
+  const TimeHistory reference =
+      makeEngine(EngineKind::kStateSpace, layout)->simulate(input.track, options, c);
+  const TimeHistory other =
+      makeEngine(EngineKind::kSimbody, layout)->simulate(input.track, options, c);
+  out << "Time histories, " << plane_name << ", 100 km/h, every irregularity of the plane at 1 um "
+      << "(alignment 2 um, cross-level 1 urad), " << formatNumber(options.duration_s)
+      << " s, every 1 ms"
+      << (control ? ", controller \"" + control->plugin->getName() + "\"" : std::string()) << "\n";
+  const double limit = control ? ValidateLimits::kControlledHistory : ValidateLimits::kHistory;
+  pass = printWorstChannel(reference, other, limit, "every channel", out) <= limit && pass;
+  if (control) pass = printCoordinateRms(layout, reference, other, out) && pass;
+  out << "\n";
+  return pass;
 }
 
 }  // namespace
 
 int runValidateCommand(const std::vector<std::string>& words, std::ostream& out) {
-  std::set<std::string> known = {"--modes"};
+  std::set<std::string> known = {"--modes", "--plane"};
   known.insert(std::begin(kControlOptions), std::end(kControlOptions));
   const Arguments args(words, known);
   if (args.positional().size() != 1) throw UsageError("validate expects one MODEL file");
   LoadOptions options;
   options.bending_modes = args.getInt("--modes", 0, 1, 10);
+  Plane plane = Plane::kVertical;
+  try {
+    plane = parsePlane(args.get("--plane", "vertical"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--plane: ") + e.what());
+  }
   const std::string& path = args.positional()[0];
   const VehicleDescription vehicle = loadVehicle(path, options);
+  if (plane != Plane::kVertical) {
+    const std::optional<ControlOptions> control = getControlOptions(args);
+    VehicleLayout(vehicle, control.has_value(), plane);  // a model the plane cannot take: nothing
+                                                         // printed
+    out << "railsim validate " << path << ": " << getPlaneName(plane)
+        << (control ? ", the controlled engines against each other"
+                    : ", Simbody engine against the linear model")
+        << " in the small-amplitude limit\n\n";
+    const bool pass = validatePlane(vehicle, plane, control, out);
+    out << "validate: " << verdict(pass) << "\n";
+    return pass ? 0 : 1;
+  }
   if (const std::optional<ControlOptions> control = getControlOptions(args)) {
     out << "railsim validate " << path << ": the controlled engines against each other\n\n";
     const bool pass = checkControlledHistories(vehicle, *control, out);

@@ -218,6 +218,22 @@ TEST_F(CliStabilityTest, SimulateRunsTheControlledCoupledVehicle) {
   }
 }
 
+// validate --plane: a plane the model cannot take is its one-line model error with nothing on
+// stdout; an unknown plane is a usage error.
+TEST_F(CliStabilityTest, ValidateRefusesAPlaneTheModelCannotTake) {
+  const test::RunResult vertical_only =
+      run("validate " + test::sourcePath("models/config1.urdf") + " --plane 3d");
+  EXPECT_EQ(vertical_only.status, 2);
+  EXPECT_EQ(vertical_only.out, "");
+  EXPECT_NE(vertical_only.err.find("config1.urdf:8: <link name=\"wheelset_11\">: a wheelset of "
+                                   "the lateral model needs its contact"),
+            std::string::npos)
+      << vertical_only.err;
+  const test::RunResult unknown = run("validate " + model_ + " --plane 2d");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("--plane: unknown plane \"2d\""), std::string::npos) << unknown.err;
+}
+
 // simulate --plane lateral: the lateral channels in the CSV, the same track from the same seed on
 // both engines; a vertical-only file and a controller refused.
 TEST_F(CliStabilityTest, SimulateRecordsTheLateralChannels) {
