@@ -128,4 +128,12 @@
   <rail:semi_active_damper name="damper_21_right" element="primary_21_right" curve="axlebox_damper"/>
   <rail:semi_active_damper name="damper_22_left" element="primary_22_left" curve="axlebox_damper"/>
   <rail:semi_active_damper name="damper_22_right" element="primary_22_right" curve="axlebox_damper"/>
+  <!-- Semi-active secondary lateral dampers, one per bogie (direction="lateral": they replace the
+       secondary's lateral damper in runs with the lateral plane; the vertical plane has none).
+       The curve is our choice, sized on the passive damper's 32 kN s/m: F_k = 3.2 kN at 0.1 m/s
+       (its force there), c_min a tenth of it. -->
+  <rail:damper_curve name="lateral_damper" min_damping="3200" knee_velocity="0.1" knee_force="3200"
+                     plateau_slope="8000" time_constant="0.025"/>
+  <rail:semi_active_damper name="lateral_damper_1" element="secondary_1" direction="lateral" curve="lateral_damper"/>
+  <rail:semi_active_damper name="lateral_damper_2" element="secondary_2" direction="lateral" curve="lateral_damper"/>
 </robot>

@@ -37,11 +37,19 @@ constexpr RailsimParameter kReference = {
 // pitch are held alike per metre of lever; it acts only on dampers off the centre line.
 constexpr RailsimParameter kGainRoll = {
     "gain_roll", 50000.0, "G_phi, roll sky-hook gain, for dampers off the centre line [N s/m]"};
+// A lateral damper's (a secondary lateral damper's) sky-hook on the body at its upper end (the
+// carbody): our choice, about the passive lateral dampers' total of the 3-D coach (2 x 32 kN s/m).
+constexpr RailsimParameter kGainLateral = {
+    "gain_lateral", 60000.0, "G_y, lateral sky-hook gain, for lateral dampers [N s/m]"};
+constexpr RailsimParameter kGainYaw = {"gain_yaw", 60000.0,
+                                       "G_psi, yaw sky-hook gain, for lateral dampers [N s/m]"};
 enum HookParameter {
   kGainZIndex = 0,
   kGainPitchIndex = 1,
   kReferenceIndex = 2,
-  kGainRollIndex = 3
+  kGainRollIndex = 3,
+  kGainLateralIndex = 4,
+  kGainYawIndex = 5,
 };
 
 inline bool checkNonNegative(const char* name, double value, char* error, size_t error_size) {
@@ -58,24 +66,34 @@ inline bool checkReference(double value, char* error, size_t error_size) {
   return false;
 }
 
-// gain_z, gain_pitch, reference and gain_roll at kGainZIndex.. of `values`.
+// gain_z, gain_pitch, reference, gain_roll, gain_lateral and gain_yaw from kGainZIndex on.
 inline bool checkHookParameters(const double* values, char* error, size_t error_size) {
   return checkNonNegative("gain_z", values[kGainZIndex], error, error_size) &&
          checkNonNegative("gain_pitch", values[kGainPitchIndex], error, error_size) &&
          checkReference(values[kReferenceIndex], error, error_size) &&
-         checkNonNegative("gain_roll", values[kGainRollIndex], error, error_size);
+         checkNonNegative("gain_roll", values[kGainRollIndex], error, error_size) &&
+         checkNonNegative("gain_lateral", values[kGainLateralIndex], error, error_size) &&
+         checkNonNegative("gain_yaw", values[kGainYawIndex], error, error_size);
 }
 
 // The thesis leaves x_i of its conditions undefined: reference 0 is the bogie's own bounce (the
 // literal reading of "the bogie's velocity"), 1 the vertical motion of the damper's upper end,
-// which also carries the bogie's pitch at the damper. [m/s], [m/s^2]
+// which also carries the bogie's pitch at the damper. A lateral damper tests its upper body's
+// lateral motion, or its upper end's. [m/s], [m/s^2]
+inline bool isLateral(const RailsimDamperSample& damper) {
+  return damper.direction == RAILSIM_DIRECTION_LATERAL;
+}
 inline double getTestedRate(double reference, const RailsimSample& sample,
                             const RailsimDamperSample& damper) {
-  return reference == 0.0 ? sample.bodies[damper.body].z_rate_m_s : damper.upper_rate_m_s;
+  const RailsimBodySample& body = sample.bodies[damper.body];
+  if (reference != 0.0) return damper.upper_rate_m_s;
+  return isLateral(damper) ? body.y_rate_m_s : body.z_rate_m_s;
 }
 inline double getTestedAcceleration(double reference, const RailsimSample& sample,
                                     const RailsimDamperSample& damper) {
-  return reference == 0.0 ? sample.bodies[damper.body].z_acc_m_s2 : damper.upper_acc_m_s2;
+  const RailsimBodySample& body = sample.bodies[damper.body];
+  if (reference != 0.0) return damper.upper_acc_m_s2;
+  return isLateral(damper) ? body.y_acc_m_s2 : body.z_acc_m_s2;
 }
 
 // Thesis eq. 4.3.1: u_R = -1/2 (G_z zdot_B + x G_theta thetadot_B) [N], x the damper's signed
@@ -85,10 +103,18 @@ inline double getTestedAcceleration(double reference, const RailsimSample& sampl
 //   u_R = -1/n (G_z zdot_B + x G_theta thetadot_B + y G_phi phidot_B),
 // which is eq. 4.3.1 for the thesis's two dampers, and for four at (+-b, +-s) asks each side half
 // of what the centre damper asked: the bogie's bounce force and pitch moment are the thesis's,
-// and its roll moment is -s^2 G_phi phidot_B.
+// and its roll moment is -s^2 G_phi phidot_B. A lateral damper (issue 20: a secondary lateral
+// damper, its upper end on the carbody) is the same sky-hook across the track,
+//   u_R = -1/n (G_y ydot_B + x G_psi psidot_B),
+// n the lateral dampers on that body, x the damper's lever arm: the carbody's lateral force and
+// yaw moment.
 inline double calcHookForce(const double* values, const RailsimSample& sample,
                             const RailsimDamperSample& damper) {
   const RailsimBodySample& bogie = sample.bodies[damper.body];
+  if (isLateral(damper))
+    return -(1.0 / damper.num_sharing) *
+           (values[kGainLateralIndex] * bogie.y_rate_m_s +
+            damper.lever_arm_m * values[kGainYawIndex] * bogie.yaw_rate_rad_s);
   return -(1.0 / damper.num_sharing) *
          (values[kGainZIndex] * bogie.z_rate_m_s +
           damper.lever_arm_m * values[kGainPitchIndex] * bogie.pitch_rate_rad_s +
@@ -98,7 +124,8 @@ inline double calcHookForce(const double* values, const RailsimSample& sample,
 // What the laws that apply eq. 4.3.1's force share (skyhook, add, sh_add): a law derives from it
 // and adds kName, kDescription and calcForce.
 struct HookLaw {
-  static constexpr RailsimParameter kParameters[] = {kGainZ, kGainPitch, kReference, kGainRoll};
+  static constexpr RailsimParameter kParameters[] = {kGainZ,    kGainPitch,   kReference,
+                                                     kGainRoll, kGainLateral, kGainYaw};
 
   static bool check(const double* values, char* error, size_t error_size) {
     return checkHookParameters(values, error, error_size);

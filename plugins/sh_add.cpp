@@ -18,9 +18,11 @@ struct SkyHookAdd : HookLaw {
       kGainPitch,
       kReference,
       kGainRoll,
+      kGainLateral,
+      kGainYaw,
       {"crossover_frequency_hz", 9.0,
        "f_c, SkyHook below, ADD above (default: sqrt(2) x config 1's bogie bounce) [Hz]"}};
-  static constexpr int kCrossover = 4;
+  static constexpr int kCrossover = 6;
 
   static bool check(const double* values, char* error, size_t error_size) {
     return HookLaw::check(values, error, error_size) &&

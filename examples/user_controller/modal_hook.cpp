@@ -5,8 +5,9 @@
 //
 // n the dampers on the bogie (num_sharing), zdot_B the bogie's bounce rate, Gdot_1 the rate of
 // the first bending mode of the first flexible body (RailsimSample::modes). An illustration of
-// the measurements, not a tuned law: the primary dampers reach the carbody's bending only
-// through the bogies and the secondary suspension. A model without a flexible body has no mode
+// the measurements, not a tuned law (for vertical dampers; a lateral one is left at F_min): the
+// primary dampers reach the carbody's bending only through the bogies and the secondary
+// suspension. A model without a flexible body has no mode
 // to hook on to, and the plugin fails the run with a message saying so.
 //
 // It needs only plugins/include/railsim_controller.h. Built alone, from the project's root:
@@ -49,6 +50,7 @@ int compute(void* instance, const RailsimSample* sample, double* required_force_
   const double mode_rate = sample->modes[0].q_rate_m_s;
   for (int i = 0; i < sample->num_dampers; ++i) {
     const RailsimDamperSample& damper = sample->dampers[i];
+    if (damper.direction != RAILSIM_DIRECTION_VERTICAL) continue;  // a lateral damper: F_min
     const double bogie_rate = sample->bodies[damper.body].z_rate_m_s;
     if (bogie_rate * damper.elongation_rate_m_s > 0)
       required_force_N[i] = -(g.z * bogie_rate + g.mode * mode_rate) / damper.num_sharing;

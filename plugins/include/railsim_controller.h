@@ -47,22 +47,29 @@ typedef struct RailsimBodySample {
   double yaw_rad, yaw_rate_rad_s, yaw_acc_rad_s2;
 } RailsimBodySample;
 
+/* RailsimDamperSample::direction: the damper acts vertically (the thesis's primary dampers) or
+ * laterally (a secondary lateral damper: runs with the lateral plane only). Its elongation, rates
+ * and its ends' velocities are along that direction. */
+#define RAILSIM_DIRECTION_VERTICAL 0
+#define RAILSIM_DIRECTION_LATERAL 1
+
 /* A semi-active damper at a sample time. */
 typedef struct RailsimDamperSample {
   int body;                     /* index into RailsimSample::bodies of its upper end's body */
+  int direction;                /* RAILSIM_DIRECTION_* */
   double lever_arm_m;           /* x of the upper end from that body's centre, + forward */
   double lateral_offset_m;      /* y of the upper end from that body's centre, + left: 0 for a
                                    damper on the centre line, +-s for one on a side */
-  int num_sharing;              /* the semi-active dampers whose upper end is on the same body
-                                   (this one included): a law that shares a body's force among
-                                   its dampers divides by it */
-  double elongation_m;          /* dL */
+  int num_sharing;              /* the semi-active dampers of this direction whose upper end is
+                                   on the same body (this one included): a law that shares a
+                                   body's force among its dampers divides by it */
+  double elongation_m;          /* dL, upper end minus lower end along the direction */
   double elongation_rate_m_s;   /* dL' */
   double elongation_acc_m_s2;   /* dL'', estimated */
-  double upper_rate_m_s;        /* vertical velocity of the upper end (bogie point) */
+  double upper_rate_m_s;        /* velocity of the upper end along the direction */
   double upper_acc_m_s2;        /* its acceleration, estimated */
-  double lower_rate_m_s;        /* vertical velocity of the lower end (wheelset) */
-  double spring_stiffness_N_per_m; /* of the suspension element the damper works in parallel with */
+  double lower_rate_m_s;        /* velocity of the lower end along the direction */
+  double spring_stiffness_N_per_m; /* of the element's spring in that direction, in parallel */
   double min_force_N;           /* F_min at this |dL'| of the base curve (before K_PC) */
   double max_force_N;           /* F_max at this |dL'| of the base curve (before K_PC) */
 } RailsimDamperSample;

@@ -502,7 +502,7 @@ class Loader {
   }
 
   void readSemiActiveDamper(const XMLElement& element) {
-    xml_.rejectUnknownAttributes(element, {"name", "element", "curve"});
+    xml_.rejectUnknownAttributes(element, {"name", "element", "curve", "direction"});
     if (element.FirstChildElement() != nullptr)
       xml_.fail(*element.FirstChildElement(), "unexpected child element in a semi-active damper");
     SemiActiveDamper d;
@@ -517,14 +517,29 @@ class Loader {
                              "\" has its upper end on a wheelset: a semi-active damper is "
                              "commanded from the body at its upper end (a bogie frame or the "
                              "carbody)");
-    if (description_.elements[d.element].kind != ElementKind::kSpringDamper)
+    const char* direction = element.Attribute("direction");
+    if (direction == nullptr || std::strcmp(direction, "vertical") == 0) {
+      d.direction = DamperDirection::kVertical;
+    } else if (std::strcmp(direction, "lateral") == 0) {
+      d.direction = DamperDirection::kLateral;
+    } else {
+      xml_.fail(element, std::string("attribute 'direction' must be vertical or lateral, got \"") +
+                             direction + "\"");
+    }
+    const ElementKind kind = description_.elements[d.element].kind;
+    if (d.direction == DamperDirection::kVertical && kind != ElementKind::kSpringDamper)
       xml_.fail(element, "element \"" + element_name + "\" is not a <" + rail_prefix_ +
                              "spring_damper>: only its damper can be "
                              "replaced");
+    if (d.direction == DamperDirection::kLateral && kind == ElementKind::kNonlinear)
+      xml_.fail(element, "element \"" + element_name +
+                             "\" is nonlinear: a lateral semi-active damper replaces the "
+                             "lateral damper of a spring-damper or an air spring");
     for (const SemiActiveDamper& other : description_.semi_active_dampers)
-      if (other.element == d.element)
-        xml_.fail(element, "element \"" + element_name + "\" already has a semi-active damper (\"" +
-                               other.name + "\")");
+      if (other.element == d.element && other.direction == d.direction)
+        xml_.fail(element, "element \"" + element_name + "\" already has a " +
+                               (d.direction == DamperDirection::kLateral ? "lateral" : "vertical") +
+                               " semi-active damper (\"" + other.name + "\")");
     const std::string curve_name = xml_.requireString(element, "curve");
     d.curve = findByName(description_.damper_curves, curve_name);
     if (d.curve < 0)

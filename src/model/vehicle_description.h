@@ -132,12 +132,20 @@ struct DamperCurve {
   int source_line = 0;
 };
 
-// A semi-active damper that replaces the damper of a spring-damper element (working in parallel
-// with its spring) in semi-active runs; passive runs keep the element's own damping.
+// Which of an element's dampers a semi-active damper replaces.
+enum class DamperDirection {
+  kVertical,  // the vertical damper `damping` of a spring-damper (the thesis's primary dampers)
+  kLateral,   // the lateral damper `lateral_damping` of a spring-damper or an air spring (a
+              // secondary lateral damper): runs with the lateral plane only
+};
+
+// A semi-active damper that replaces one damper of an element (working in parallel with that
+// direction's spring) in semi-active runs; passive runs keep the element's own damping.
 struct SemiActiveDamper {
   std::string name;
-  int element = -1;  // index into VehicleDescription::elements, a kSpringDamper
+  int element = -1;  // index into VehicleDescription::elements
   int curve = -1;    // index into VehicleDescription::damper_curves
+  DamperDirection direction = DamperDirection::kVertical;
   int source_line = 0;
 };
 

@@ -75,11 +75,12 @@ std::vector<double> calcRelativeRow(const VehicleLayout& layout, const Suspensio
 }  // namespace
 
 std::vector<LinearComponent> calcLinearComponents(const VehicleLayout& layout, int element,
-                                                  bool keep_vertical) {
+                                                  bool keep_vertical, bool keep_lateral) {
   const SuspensionElement& e = layout.getVehicle().elements[element];
   std::vector<LinearComponent> components;
   const auto add = [&](const Part& p, std::vector<double> row, bool antisymmetric) {
-    const bool kept = p.internal_state || (keep_vertical && p.direction == Direction::kVertical);
+    const bool kept = p.internal_state || (keep_vertical && p.direction == Direction::kVertical) ||
+                      (keep_lateral && p.direction == Direction::kLateral);
     if (isZero(row) || (p.stiffness == 0.0 && p.damping == 0.0 && !kept)) return;
     components.push_back({element, p.direction, antisymmetric, std::move(row), p.stiffness,
                           p.damping, p.internal_state ? 0 : -1, -1});

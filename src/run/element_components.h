@@ -23,10 +23,10 @@ namespace railsim {
 //   roll          an anti-roll bar's k_phi on the relative roll
 // A pair (half_spacing s > 0) is evaluated at y = +-s and split into its mean and half its
 // difference, each with the pair's totals (see LinearComponent).
-// `keep_vertical`: keep the vertical part even without stiffness and damping (a semi-active
-// damper of the run acts there).
+// `keep_vertical`, `keep_lateral`: keep that part even without stiffness and damping (a
+// semi-active damper of the run acts there).
 std::vector<LinearComponent> calcLinearComponents(const VehicleLayout& layout, int element,
-                                                  bool keep_vertical);
+                                                  bool keep_vertical, bool keep_lateral = false);
 
 // Whether the element's force has a viscous part of its own in parallel with its spring (a
 // spring-damper's c), as opposed to a damper in series inside an internal state (an air spring).

@@ -85,13 +85,17 @@ SampledControl::SampledControl(const VehicleLayout& layout, const ControlOptions
     damper_names_.push_back(damper.name);
     RailsimDamperSample s{};
     s.body = sample_body[element.upper.body];
+    const bool lateral = damper.direction == DamperDirection::kLateral;
+    s.direction = lateral ? RAILSIM_DIRECTION_LATERAL : RAILSIM_DIRECTION_VERTICAL;
     s.lever_arm_m = element.upper.offset_from_com_m[0];
     s.lateral_offset_m = element.upper.offset_from_com_m[1];
-    s.spring_stiffness_N_per_m = element.stiffness_N_per_m;
+    s.spring_stiffness_N_per_m =
+        lateral ? element.lateral_stiffness_N_per_m : element.stiffness_N_per_m;
     damper_samples_.push_back(s);
   }
   for (RailsimDamperSample& s : damper_samples_)
-    for (const RailsimDamperSample& other : damper_samples_) s.num_sharing += other.body == s.body;
+    for (const RailsimDamperSample& other : damper_samples_)
+      s.num_sharing += other.body == s.body && other.direction == s.direction;
 
   // What the controller measures, each a row over x: the bodies' motions, the bending modes, the
   // points' vertical and lateral displacements.

@@ -85,9 +85,15 @@ VehicleLayout::VehicleLayout(VehicleDescription vehicle, bool semi_active, Plane
   buildMotions();
   buildEnds();
   damper_of_element_.assign(vehicle_.elements.size(), -1);
+  lateral_damper_of_element_.assign(vehicle_.elements.size(), -1);
+  // A lateral damper is in the runs with the lateral plane only; a vertical one in every run.
   if (semi_active_)
     for (size_t d = 0; d < vehicle_.semi_active_dampers.size(); ++d) {
-      damper_of_element_[vehicle_.semi_active_dampers[d].element] = static_cast<int>(d);
+      const SemiActiveDamper& damper = vehicle_.semi_active_dampers[d];
+      const bool lateral = damper.direction == DamperDirection::kLateral;
+      if (lateral && !hasLateralMotion(plane_)) continue;
+      (lateral ? lateral_damper_of_element_ : damper_of_element_)[damper.element] =
+          static_cast<int>(dampers_.size());
       dampers_.push_back(static_cast<int>(d));
     }
   buildComponents();
@@ -168,7 +174,8 @@ void VehicleLayout::checkLateral() const {
           linkTag(body) + "a wheelset of the lateral model needs <inertial> with its mass and izz");
   }
   for (const SemiActiveDamper& d : v.semi_active_dampers)
-    if (semi_active_ && v.elements[d.element].half_spacing_m > 0.0)
+    if (semi_active_ && d.direction == DamperDirection::kVertical &&
+        v.elements[d.element].half_spacing_m > 0.0)
       fail(v, d.source_line,
            "<rail:semi_active_damper name=\"" + d.name + "\">: its element \"" +
                v.elements[d.element].name +
@@ -312,10 +319,15 @@ void VehicleLayout::buildEnds() {
 
 void VehicleLayout::buildComponents() {
   for (size_t e = 0; e < vehicle_.elements.size(); ++e)
-    for (LinearComponent& c : calcLinearComponents(*this, static_cast<int>(e),
-                                                   damper_of_element_[e] >= 0)) {
-      if (c.direction == LinearComponent::Direction::kVertical && damper_of_element_[e] >= 0) {
-        c.damper = damper_of_element_[e];
+    for (LinearComponent& c :
+         calcLinearComponents(*this, static_cast<int>(e), damper_of_element_[e] >= 0,
+                              lateral_damper_of_element_[e] >= 0)) {
+      const int damper =
+          c.direction == LinearComponent::Direction::kVertical  ? damper_of_element_[e]
+          : c.direction == LinearComponent::Direction::kLateral ? lateral_damper_of_element_[e]
+                                                                : -1;
+      if (damper >= 0) {
+        c.damper = damper;
         c.damping = 0.0;
       }
       const int index = static_cast<int>(components_.size());

@@ -188,9 +188,11 @@ class VehicleLayout {
   const std::vector<SupportPoint>& getSupportPoints() const { return support_points_; }
 
   // The semi-active dampers of this run (indices into the description's list; empty when
-  // passive), and per element the position in that list of its damper, or -1.
+  // passive; a lateral one only with the lateral plane), and per element the position in that
+  // list of its vertical damper, or -1, and of its lateral one.
   const std::vector<int>& getSemiActiveDampers() const { return dampers_; }
   int getDamperOfElement(int element) const { return damper_of_element_[element]; }
+  int getLateralDamperOfElement(int element) const { return lateral_damper_of_element_[element]; }
   // Elements whose damper is an input u_F in this run, in the order of getSemiActiveDampers().
   std::vector<int> getControlledElements() const;
 
@@ -229,7 +231,7 @@ class VehicleLayout {
   std::vector<std::vector<int>> bending_index_;
   std::vector<BodyPoint> ends_;  // 2e: upper end of element e, 2e + 1: lower end
   std::vector<SupportPoint> support_points_;
-  std::vector<int> dampers_, damper_of_element_;
+  std::vector<int> dampers_, damper_of_element_, lateral_damper_of_element_;
   std::vector<Channel> channels_;
 };
 

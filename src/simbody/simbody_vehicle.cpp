@@ -283,12 +283,15 @@ void SimbodyVehicle::buildElements() {
       }
     }
     if (!lateral) continue;
-    // The lateral part at the centre (the pair's sides move alike across the track).
-    if (element.lateral_stiffness_N_per_m != 0.0 || element.lateral_damping_N_s_per_m != 0.0)
-      add(new SpringDamperImpl(
-              forces_, makeEnd(up, 0.0, SimTK::YAxis, false),
-              makeEnd(down, 0.0, SimTK::YAxis, false), calcReferenceElongation(e, SimTK::YAxis),
-              element.lateral_stiffness_N_per_m, element.lateral_damping_N_s_per_m),
+    // The lateral part at the centre (the pair's sides move alike across the track); a lateral
+    // semi-active damper replaces its damper.
+    const double c_y =
+        layout_.getLateralDamperOfElement(e) >= 0 ? 0.0 : element.lateral_damping_N_s_per_m;
+    if (element.lateral_stiffness_N_per_m != 0.0 || c_y != 0.0)
+      add(new SpringDamperImpl(forces_, makeEnd(up, 0.0, SimTK::YAxis, false),
+                               makeEnd(down, 0.0, SimTK::YAxis, false),
+                               calcReferenceElongation(e, SimTK::YAxis),
+                               element.lateral_stiffness_N_per_m, c_y),
           nullptr, nullptr);
     // The longitudinal part, on the bodies without their pitch.
     if (element.longitudinal_stiffness_N_per_m != 0.0 ||
@@ -305,16 +308,25 @@ void SimbodyVehicle::buildElements() {
           forces_, new RollSpringImpl(getBody(element.upper.body), getBody(element.lower.body),
                                       element.roll_stiffness_N_m_per_rad));
   }
-  // Semi-active dampers: beside their element's spring, at its centre (one side; VehicleLayout).
+  // Semi-active dampers: beside their element's spring, at its centre (a vertical one on one
+  // side, VehicleLayout), along their direction; a lateral one does not load the beam (its modes
+  // are vertical).
   for (int d = 0; d < static_cast<int>(layout_.getSemiActiveDampers().size()); ++d) {
     const int e = layout_.getControlledElements()[d];
     const BodyPoint& up = layout_.getEnd(e, true);
     const BodyPoint& down = layout_.getEnd(e, false);
-    auto* impl = new SemiActiveDamperImpl(
-        forces_, makeEnd(up, 0.0, SimTK::ZAxis, false), makeEnd(down, 0.0, SimTK::ZAxis, false),
-        calcReferenceElongation(e, SimTK::ZAxis), control_->getCurve(d), control_->getKpc(),
-        control_->getTimeConstant(d));
-    add(impl, &up, &down);
+    const bool lateral_damper =
+        vehicle.semi_active_dampers[layout_.getSemiActiveDampers()[d]].direction ==
+        DamperDirection::kLateral;
+    const int axis = lateral_damper ? SimTK::YAxis : SimTK::ZAxis;
+    auto* impl = new SemiActiveDamperImpl(forces_, makeEnd(up, 0.0, axis, false),
+                                          makeEnd(down, 0.0, axis, false),
+                                          calcReferenceElongation(e, axis), control_->getCurve(d),
+                                          control_->getKpc(), control_->getTimeConstant(d));
+    if (lateral_damper)
+      add(impl, nullptr, nullptr);
+    else
+      add(impl, &up, &down);
     dampers_.push_back(impl);
   }
 }

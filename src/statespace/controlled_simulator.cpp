@@ -90,9 +90,12 @@ ControlledPlant makeControlledPlant(const LinearModel& model, double speed_m_s, 
   for (const LinearComponent& c : layout.getComponents())
     if (c.damper >= 0) plant.elongation.row(c.damper) = toRow(c.row);
   const std::vector<int> elements = layout.getControlledElements();
-  for (int j = 0; j < d; ++j) {
-    plant.upper.row(j) = toRow(layout.getEnd(elements[j], true).jacobian[2]);
-    plant.lower.row(j) = toRow(layout.getEnd(elements[j], false).jacobian[2]);
+  for (int j = 0; j < d; ++j) {  // the ends along the damper's direction
+    const SemiActiveDamper& damper =
+        layout.getVehicle().semi_active_dampers[layout.getSemiActiveDampers()[j]];
+    const int axis = damper.direction == DamperDirection::kLateral ? 1 : 2;
+    plant.upper.row(j) = toRow(layout.getEnd(elements[j], true).jacobian[axis]);
+    plant.lower.row(j) = toRow(layout.getEnd(elements[j], false).jacobian[axis]);
   }
   return plant;
 }

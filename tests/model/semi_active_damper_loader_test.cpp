@@ -248,7 +248,7 @@ TEST_F(SemiActiveDamperLoaderTest, DamperMissingAttribute) {
 TEST_F(SemiActiveDamperLoaderTest, DamperUnknownAttribute) {
   expectError(mutate("curve=\"soft\"/>", "curve=\"soft\" kpc=\"2\"/>"),
               {"<rail:semi_active_damper name=\"damper_1\">",
-               "unknown attribute 'kpc' (expected one of: name, element, curve)"});
+               "unknown attribute 'kpc' (expected one of: name, element, curve, direction)"});
 }
 
 TEST_F(SemiActiveDamperLoaderTest, DuplicateDamperName) {
@@ -282,7 +282,22 @@ TEST_F(SemiActiveDamperLoaderTest, DamperWithItsUpperEndOnAWheelset) {
 TEST_F(SemiActiveDamperLoaderTest, TwoDampersOnOneElement) {
   expectError(mutate("element=\"primary_2\"", "element=\"primary_1\""),
               {"<rail:semi_active_damper name=\"damper_2\">",
-               "element \"primary_1\" already has a semi-active damper (\"damper_1\")"});
+               "element \"primary_1\" already has a vertical semi-active damper (\"damper_1\")"});
+}
+
+// direction="lateral" replaces the element's lateral damper: a second damper on the same element
+// then, and any other word refused.
+TEST_F(SemiActiveDamperLoaderTest, LateralDirection) {
+  const VehicleDescription v = loadVehicleFromString(
+      mutate("element=\"primary_2\" curve", "element=\"primary_1\" direction=\"lateral\" curve"),
+      "lateral.urdf");
+  ASSERT_EQ(v.semi_active_dampers.size(), 2u);
+  EXPECT_EQ(v.semi_active_dampers[0].direction, DamperDirection::kVertical);
+  EXPECT_EQ(v.semi_active_dampers[1].direction, DamperDirection::kLateral);
+  EXPECT_EQ(v.semi_active_dampers[1].element, v.semi_active_dampers[0].element);
+  expectError(mutate("curve=\"soft\"/>", "curve=\"soft\" direction=\"sideways\"/>"),
+              {"<rail:semi_active_damper name=\"damper_1\">",
+               "attribute 'direction' must be vertical or lateral, got \"sideways\""});
 }
 
 TEST_F(SemiActiveDamperLoaderTest, DamperWithUnknownCurve) {

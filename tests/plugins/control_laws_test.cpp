@@ -18,7 +18,8 @@ class ControlLaws : public ::testing::Test {
  protected:
   void use(const std::string& law, const std::map<std::string, double>& parameters = {}) {
     plugin_ = ControllerPlugin::load(law, RAILSIM_PLUGIN_DIR);
-    controller_ = plugin_->create(plugin_->resolveParameters(parameters), 2, 2);
+    controller_ = plugin_->create(plugin_->resolveParameters(parameters), 2,
+                                  static_cast<int>(sample_.dampers.size()));
   }
 
   // u_R of the rear and front dampers for the sample as set up now.
@@ -135,11 +136,71 @@ TEST_F(ControlLaws, SkyHookReferenceOneTestsTheUpperEnd) {
   EXPECT_EQ(forces[1], 0.0);
 }
 
+// Dampers left and right (issue 20): four on the bogie at (+-b, +-s) share its force, 1/n = 1/4
+// each, and add the roll term of their side: each asks half of what the thesis's centre damper
+// asked where the bogie does not roll.
+TEST_F(ControlLaws, SkyHookSharesTheBogieAmongItsDampersAndAddsRoll) {
+  const double b = test::ControllerSampleBuilder::kLeverArm_m, s = 1.0;
+  sample_.dampers.resize(4, sample_.dampers[0]);
+  const double lever[4] = {-b, -b, b, b}, side[4] = {s, -s, s, -s};
+  for (int j = 0; j < 4; ++j) {
+    sample_.dampers[j].lever_arm_m = lever[j];
+    sample_.dampers[j].lateral_offset_m = side[j];
+    sample_.dampers[j].num_sharing = 4;
+  }
+  setBounce(0.1, 0.05);
+  sample_.bogie().pitch_rate_rad_s = 0.02;
+  use("skyhook", {{"gain_roll", 0.0}});
+  for (int j = 0; j < 4; ++j)
+    EXPECT_DOUBLE_EQ(compute()[j], -0.25 * (kGainZ * 0.1 + lever[j] * kGainPitch * 0.02)) << j;
+  sample_.bogie().roll_rate_rad_s = 0.03;
+  use("skyhook", {{"gain_roll", 70000.0}});
+  const std::vector<double> forces = compute();
+  for (int j = 0; j < 4; ++j)
+    EXPECT_DOUBLE_EQ(
+        forces[j], -0.25 * (kGainZ * 0.1 + lever[j] * kGainPitch * 0.02 + side[j] * 70000.0 * 0.03))
+        << j;
+}
+
+// A lateral damper (a secondary lateral damper on the carbody at -+a) is the sky-hook across the
+// track: -1/n (G_y ydot_B + x G_psi psidot_B), switched on ydot_B dL' > 0 (reference 0) or on its
+// upper end's lateral velocity (reference 1).
+TEST_F(ControlLaws, HookLawsDriveALateralDamperAcrossTheTrack) {
+  const double a = 9.5;
+  for (int j = 0; j < 2; ++j) {
+    RailsimDamperSample& d = sample_.dampers[j];
+    d.direction = RAILSIM_DIRECTION_LATERAL;
+    d.body = test::ControllerSampleBuilder::kCarbody;
+    d.lever_arm_m = j == 0 ? -a : a;
+    d.elongation_rate_m_s = 0.02;
+  }
+  RailsimBodySample& carbody = sample_.bodies[test::ControllerSampleBuilder::kCarbody];
+  carbody.y_rate_m_s = 0.04;
+  carbody.yaw_rate_rad_s = 0.001;
+  carbody.z_rate_m_s = -5.0;  // a vertical law would switch off and ask another force
+  sample_.dampers[0].upper_rate_m_s = 0.04 - a * 0.001;
+  sample_.dampers[1].upper_rate_m_s = -0.01;  // its end moves the other way
+  use("skyhook", {{"gain_lateral", 80000.0}, {"gain_yaw", 20000.0}});
+  std::vector<double> forces = compute();
+  EXPECT_DOUBLE_EQ(forces[0], -0.5 * (80000.0 * 0.04 - a * 20000.0 * 0.001));
+  EXPECT_DOUBLE_EQ(forces[1], -0.5 * (80000.0 * 0.04 + a * 20000.0 * 0.001));
+  use("skyhook", {{"gain_lateral", 80000.0}, {"gain_yaw", 20000.0}, {"reference", 1.0}});
+  forces = compute();
+  EXPECT_DOUBLE_EQ(forces[0], -0.5 * (80000.0 * 0.04 - a * 20000.0 * 0.001));
+  EXPECT_EQ(forces[1], 0.0);
+  carbody.y_rate_m_s = -0.04;  // ydot_B dL' < 0: off
+  use("skyhook");
+  EXPECT_EQ(compute()[0], 0.0);
+}
+
 TEST_F(ControlLaws, HookLawsRefuseBadParameters) {
   for (const std::string law : {"skyhook", "add", "sh_add"}) {
     expectRefused(law, {{"reference", 2.0}}, "reference must be 0");
     expectRefused(law, {{"gain_z", -1.0}}, "gain_z must be finite and not negative, got -1");
     expectRefused(law, {{"gain_pitch", -1.0}}, "gain_pitch");
+    expectRefused(law, {{"gain_roll", -1.0}}, "gain_roll");
+    expectRefused(law, {{"gain_lateral", -1.0}}, "gain_lateral");
+    expectRefused(law, {{"gain_yaw", -1.0}}, "gain_yaw");
   }
   expectRefused("sh_add", {{"crossover_frequency_hz", -2.0}}, "crossover_frequency_hz");
 }

@@ -119,20 +119,22 @@ TEST(ControllerPlugin, UnknownParameterListsTheKnownOnes) {
                    plugin->resolveParameters({{"gain", 1.0}});
                  }),
                  {"controller \"skyhook\" (" + plugin->getPath() + "): unknown parameter \"gain\"",
-                  "(known: gain_z, gain_pitch, reference, gain_roll)"});
+                  "(known: gain_z, gain_pitch, reference, gain_roll, gain_lateral, gain_yaw)"});
 }
 
 TEST(ControllerPlugin, ResolveParametersAppliesTheGivenOnes) {
   const auto plugin = ControllerPlugin::load("skyhook", RAILSIM_PLUGIN_DIR);
   const std::vector<ControllerParameter> parameters =
       plugin->resolveParameters({{"gain_pitch", 1.5}});
-  ASSERT_EQ(parameters.size(), 4u);
+  ASSERT_EQ(parameters.size(), 6u);
   EXPECT_EQ(parameters[0].name, "gain_z");
   EXPECT_EQ(parameters[0].value, 300000.0);
   EXPECT_EQ(parameters[1].value, 1.5);
   EXPECT_EQ(parameters[2].value, 0.0);
   EXPECT_EQ(parameters[3].name, "gain_roll");
   EXPECT_EQ(parameters[3].value, 50000.0);
+  EXPECT_EQ(parameters[4].name, "gain_lateral");
+  EXPECT_EQ(parameters[5].name, "gain_yaw");
   EXPECT_NE(parameters[0].description.find("[N s/m]"), std::string::npos);
 }
 

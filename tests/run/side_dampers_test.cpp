@@ -46,9 +46,10 @@ VehicleDescription splitIntoSides(VehicleDescription v) {
     right.upper.offset_from_com_m[1] = right.lower.offset_from_com_m[1] = -kHalfSpacing_m;
     v.elements.push_back(left);
     const int curve = d.curve + static_cast<int>(num_curves);
+    v.semi_active_dampers.push_back({d.name + "_left", static_cast<int>(v.elements.size()) - 1,
+                                     curve, d.direction, d.source_line});
     v.semi_active_dampers.push_back(
-        {d.name + "_left", static_cast<int>(v.elements.size()) - 1, curve, d.source_line});
-    v.semi_active_dampers.push_back({d.name + "_right", d.element, curve, d.source_line});
+        {d.name + "_right", d.element, curve, d.direction, d.source_line});
   }
   return v;
 }
@@ -181,7 +182,7 @@ TEST(SampledControl, MeasuresTheLateralMotionsTheModesAndThePoints) {
   const int n = layout.getNumCoordinates();
   std::vector<double> x(n), rates(n);
   for (int k = 0; k < n; ++k) x[k] = 1e-3 * (k + 1), rates[k] = -2e-2 * (k + 1);
-  control.sample(0.0, x, rates, std::vector<DamperKinematics>(8));
+  control.sample(0.0, x, rates, std::vector<DamperKinematics>(10));
 
   const Recorded& r = *recorded;
   EXPECT_EQ(r.sample.plane, RAILSIM_PLANE_3D);
@@ -222,13 +223,24 @@ TEST(SampledControl, MeasuresTheLateralMotionsTheModesAndThePoints) {
   EXPECT_NEAR(p.z_m, z, 1e-15);
   EXPECT_NEAR(p.y_rate_m_s, y_rate, 1e-15);
 
-  ASSERT_EQ(r.dampers.size(), 8u);
-  for (const RailsimDamperSample& d : r.dampers) {
+  ASSERT_EQ(r.dampers.size(), 10u);  // 8 primary, then the 2 secondary lateral dampers
+  for (int j = 0; j < 8; ++j) {
+    const RailsimDamperSample& d = r.dampers[j];
+    EXPECT_EQ(d.direction, RAILSIM_DIRECTION_VERTICAL);
     EXPECT_EQ(std::abs(d.lateral_offset_m), kHalfSpacing_m);
     EXPECT_EQ(d.num_sharing, 4);
+    EXPECT_EQ(d.spring_stiffness_N_per_m, 1.2e6);
   }
   EXPECT_EQ(r.dampers[0].lateral_offset_m, 1.0);  // damper_11_left
   EXPECT_EQ(r.dampers[1].lateral_offset_m, -1.0);
+  for (int j : {8, 9}) {  // lateral_damper_1 and _2, on the carbody at -9.5 and +9.5 m
+    const RailsimDamperSample& d = r.dampers[j];
+    EXPECT_EQ(d.direction, RAILSIM_DIRECTION_LATERAL);
+    EXPECT_EQ(d.body, 2);
+    EXPECT_EQ(d.lever_arm_m, j == 8 ? -9.5 : 9.5);
+    EXPECT_EQ(d.num_sharing, 2);
+    EXPECT_EQ(d.spring_stiffness_N_per_m, 320000.0);
+  }
 }
 
 // In the vertical plane a controller sees no lateral motion: every lateral field is zero.

@@ -214,20 +214,24 @@ TEST(ThreeDimensionalRunsTest, ControlledVerticalTrackGivesTheVerticalPlanesRun)
     std::string worst;
     EXPECT_LT(calcSharedMismatch(one, both, accelerations, &worst), 1e-9) << worst;
   }
+  // The lateral motions and the lateral dampers' forces; not their currents, which are the
+  // ratio of rounding-level velocities (1e-22 m/s), any number in [0, 1].
   double lateral = 0.0;
-  for (size_t c = 0; c < both.names.size(); ++c)
-    if (one.findChannel(both.names[c]) < 0)
-      for (double x : both.columns[c]) lateral = std::max(lateral, std::abs(x));
-  EXPECT_LT(lateral, 1e-12 * amplitude);  // rounding (7e-17 m here)
+  for (size_t c = 0; c < both.names.size(); ++c) {
+    const std::string& name = both.names[c];
+    if (one.findChannel(name) >= 0 || name.find(".I") != std::string::npos) continue;
+    for (double x : both.columns[c]) lateral = std::max(lateral, std::abs(x));
+  }
+  EXPECT_LT(lateral, 1e-12 * amplitude);  // rounding
 }
 
 // Both engines' controlled 3-D runs of the coach on a track with every irregularity at 10 um
 // (alignment 20 um, cross-level 10 urad), SkyHook on the dampers' upper ends: every channel but
-// the held u_R and I_R within 1e-4 of its peak (measured 3.6e-5 in a damper's current, 3.1e-5 in
-// the carbody's second bending acceleration). They differ by the second-order terms the
-// linear model leaves out (as the passive runs above) and by the switching they cause: a damper
-// that switches one sample later on one engine holds another I_R for a millisecond, which the
-// held channels show in full (6.5e-4 of I_R's range here, 1 at 1 mm).
+// the held u_R and I_R within 1e-4 of its peak (measured 6.1e-5 in a damper's current, 3.3e-5 in
+// the carbody's second bending acceleration), the secondary lateral dampers included. They differ
+// by the second-order terms the linear model leaves out (as the passive runs above) and by the
+// switching they cause: a damper that switches one sample later on one engine holds another I_R for
+// a millisecond, which the held channels show in full (6.5e-4 of I_R's range here, 1 at 1 mm).
 TEST(ThreeDimensionalRunsTest, ControlledRunsAgreeOnBothEngines) {
   const ControlOptions control = test::makeControl("skyhook", {{"reference", 1.0}});
   const double amplitude = 1e-5;
@@ -244,6 +248,10 @@ TEST(ThreeDimensionalRunsTest, ControlledRunsAgreeOnBothEngines) {
         h->columns.erase(h->columns.begin() + c);
       }
     }
+  for (const char* damper : {"damper_11_left.I", "lateral_damper_1.I"}) {
+    const std::vector<double>& current = test::column(linear, damper);
+    EXPECT_GT(*std::max_element(current.begin(), current.end()), 0.1) << damper;
+  }
   for (bool accelerations : {false, true}) {
     std::string worst;
     EXPECT_LT(calcSharedMismatch(linear, simbody, accelerations, &worst), 1e-4) << worst;

@@ -174,7 +174,8 @@ TEST(Simbody3dTest, TheEnergyBalanceClosesWithTheLateralPlane) {
   }
 }
 
-// The 3-D coach with its 8 semi-active primary dampers under SkyHook in 3d (issue 20, item 5): the
+// The 3-D coach with its 8 semi-active primary dampers and 2 secondary lateral ones under SkyHook
+// in 3d (issue 20, item 5): the
 // energy balance closes with the dampers' dissipation in it, every damper dissipates, and the
 // roll term works: with gain_roll = 0 (and the bogie's bounce as the tested motion) the two sides
 // of an axle, where both are switched on (each by its own dL'), ask the same force; with the
@@ -182,7 +183,7 @@ TEST(Simbody3dTest, TheEnergyBalanceClosesWithTheLateralPlane) {
 TEST(Simbody3dTest, EightSemiActiveDampersInThreeDimensions) {
   const VehicleLayout layout(loadVehicle(test::sourcePath("models/config1_3d.urdf")), true,
                              Plane::k3d);
-  ASSERT_EQ(layout.getSemiActiveDampers().size(), 8u);
+  ASSERT_EQ(layout.getSemiActiveDampers().size(), 10u);  // the primaries' 8, then 2 lateral
   const TwoSines profile(1e-3), alignment(2e-3), cross_level(1e-3);
   const TrackExcitation track{&profile, &alignment, &cross_level, 30.0};
   double side_difference[2] = {0.0, 0.0};
@@ -210,7 +211,7 @@ TEST(Simbody3dTest, EightSemiActiveDampersInThreeDimensions) {
       }
       semi_active += 0.5 * (power + previous_power) * (s.getTime() - previous_time);
       previous_power = power, previous_time = s.getTime();
-      for (int d = 0; d < simbody.getNumDampers(); d += 2) {  // left, then right (file order)
+      for (int d = 0; d < 8; d += 2) {  // the primaries: left, then right (file order)
         const double left = simbody.getDamper(d).getRequiredForce(s);
         const double right = simbody.getDamper(d + 1).getRequiredForce(s);
         if (left != 0.0 && right != 0.0)  // both switched on (each side has its own dL')
