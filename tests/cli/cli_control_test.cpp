@@ -171,7 +171,8 @@ TEST_F(CliControlTest, ModalHookExampleSeesTheBending) {
   const RunResult r = simulate(std::string("--controller ") + RAILSIM_MODAL_HOOK +
                                " --param gain_z=0 --param gain_mode=1e6");
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<double>& u_r = test::column(readTimeHistoryCsv(csv_), "damper_11.u_R");
+  const TimeHistory run = readTimeHistoryCsv(csv_);
+  const std::vector<double>& u_r = test::column(run, "damper_11.u_R");
   EXPECT_GT(std::count_if(u_r.begin(), u_r.end(), [](double u) { return u != 0.0; }), 50)
       << "u_R from the bending mode's rate alone";
 
