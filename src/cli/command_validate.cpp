@@ -22,6 +22,7 @@
 #include "model/model_loader.h"
 #include "run/engine.h"
 #include "run/plane.h"
+#include "run/sampled_control.h"
 #include "statespace/state_space_model.h"
 #include "track/track_profile.h"
 #include "track/track_spectrum.h"
@@ -340,8 +341,9 @@ int runValidateCommand(const std::vector<std::string>& words, std::ostream& out)
   const VehicleDescription vehicle = loadVehicle(path, options);
   if (plane != Plane::kVertical) {
     const std::optional<ControlOptions> control = getControlOptions(args);
-    VehicleLayout(vehicle, control.has_value(), plane);  // a model the plane cannot take: nothing
-                                                         // printed
+    // A model the plane cannot take, or a controller it cannot run: nothing printed.
+    const VehicleLayout layout(vehicle, control.has_value(), plane);
+    if (control) SampledControl(layout, *control, 1e-3);
     out << "railsim validate " << path << ": " << getPlaneName(plane)
         << (control ? ", the controlled engines against each other"
                     : ", Simbody engine against the linear model")
@@ -351,6 +353,7 @@ int runValidateCommand(const std::vector<std::string>& words, std::ostream& out)
     return pass ? 0 : 1;
   }
   if (const std::optional<ControlOptions> control = getControlOptions(args)) {
+    SampledControl(VehicleLayout(vehicle, true), *control, 1e-3);  // refused before any output
     out << "railsim validate " << path << ": the controlled engines against each other\n\n";
     const bool pass = checkControlledHistories(vehicle, *control, out);
     out << "validate: " << verdict(pass) << "\n";

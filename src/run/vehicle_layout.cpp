@@ -173,7 +173,16 @@ void VehicleLayout::checkLateral() const {
           v, body.source_line,
           linkTag(body) + "a wheelset of the lateral model needs <inertial> with its mass and izz");
   }
-  for (const SemiActiveDamper& d : v.semi_active_dampers)
+  for (const SemiActiveDamper& d : v.semi_active_dampers) {
+    const SuspensionElement& e = v.elements[d.element];
+    // In the lateral plane alone an element on the centre line has no vertical motion.
+    if (semi_active_ && plane_ == Plane::kLateral && d.direction == DamperDirection::kVertical &&
+        e.half_spacing_m == 0.0 && e.upper.offset_from_com_m[1] == 0.0 &&
+        e.lower.offset_from_com_m[1] == 0.0)
+      fail(v, d.source_line,
+           "<rail:semi_active_damper name=\"" + d.name + "\">: its element \"" + e.name +
+               "\" stands on the centre line, where the lateral plane has no vertical motion to "
+               "damp (run it with --plane vertical or 3d, or place the element on one side)");
     if (semi_active_ && d.direction == DamperDirection::kVertical &&
         v.elements[d.element].half_spacing_m > 0.0)
       fail(v, d.source_line,
@@ -181,6 +190,7 @@ void VehicleLayout::checkLateral() const {
                v.elements[d.element].name +
                "\" is a pair across the track (half_spacing), and a semi-active damper acts on "
                "one side: place the element on one side (xyz with its y, no half_spacing)");
+  }
 }
 
 void VehicleLayout::buildCoordinates() {

@@ -120,6 +120,8 @@ Eigen::MatrixXd calcLinearOutputMap(const LinearModel& model, double speed_m_s, 
         map(row, uf + i) = 1.0;
         break;
       case ChannelKind::kDamperElongationRate:
+        if (damper_component[i] == nullptr)  // VehicleLayout refuses a damper with no motion
+          throw std::logic_error("a semi-active damper without a component: " + channels[ch].name);
         map.row(row) = toRow(damper_component[i]->row) * xdot;
         break;
       case ChannelKind::kDamperRequiredForce:

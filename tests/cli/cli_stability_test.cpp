@@ -229,6 +229,13 @@ TEST_F(CliStabilityTest, ValidateRefusesAPlaneTheModelCannotTake) {
                                    "the lateral model needs its contact"),
             std::string::npos)
       << vertical_only.err;
+  for (const char* plane : {" --plane 3d", ""}) {  // no semi-active damper: refused before output
+    const test::RunResult none = run("validate " + model_ + plane + " --controller skyhook");
+    EXPECT_EQ(none.status, 2) << plane;
+    EXPECT_EQ(none.out, "") << plane;
+    EXPECT_NE(none.err.find("has no <rail:semi_active_damper> to control"), std::string::npos)
+        << none.err;
+  }
   const test::RunResult unknown = run("validate " + model_ + " --plane 2d");
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("--plane: unknown plane \"2d\""), std::string::npos) << unknown.err;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <memory>
 
+#include "model/model_error.h"
 #include "model/model_loader.h"
 #include "run/engine.h"
 #include "run/sampled_control.h"
@@ -115,6 +116,33 @@ INSTANTIATE_TEST_SUITE_P(BothEngines, SideDampers,
                          [](const ::testing::TestParamInfo<EngineKind>& info) {
                            return std::string(getEngineName(info.param));
                          });
+
+// A vertical semi-active damper on an element on the centre line has nothing to damp in the
+// lateral plane alone (its element's vertical motion is 3d's and the vertical plane's): one line
+// naming it, not a run with a damper that acts on nothing.
+TEST(SideDampers, ACentreDamperIsRefusedInTheLateralPlaneAlone) {
+  std::string text = test::readText(test::sourcePath("models/manchester_benchmark_1.urdf"));
+  text.replace(text.find("</robot>"), 8,
+               "  <rail:spring_damper name=\"extra\" stiffness=\"1000\" damping=\"100\">\n"
+               "    <rail:upper link=\"bogie_1\" xyz=\"-1.28 0 0.46\"/><rail:lower "
+               "link=\"wheelset_11\"/>\n  </rail:spring_damper>\n"
+               "  <rail:damper_curve name=\"c\" min_damping=\"500\" knee_velocity=\"0.05\" "
+               "knee_force=\"2500\" plateau_slope=\"5000\"/>\n"
+               "  <rail:semi_active_damper name=\"d\" element=\"extra\" curve=\"c\"/>\n</robot>\n");
+  const VehicleDescription v = loadVehicleFromString(text, "centre.urdf");
+  try {
+    VehicleLayout(v, true, Plane::kLateral);
+    ADD_FAILURE() << "a centre damper was taken in the lateral plane";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "<rail:semi_active_damper name=\"d\">: its element \"extra\" stands on the "
+                  "centre line, where the lateral plane has no vertical motion to damp"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(VehicleLayout(v, true, Plane::k3d).getSemiActiveDampers().size(), 1u);
+  EXPECT_EQ(VehicleLayout(v, false, Plane::kLateral).getSemiActiveDampers().size(), 0u);
+}
 
 // A controller that keeps the last sample it was given (names and values copied).
 struct Recorded {
