@@ -29,8 +29,9 @@
 
 /* Raised whenever a struct below changes; railsim refuses a plugin built with another value. */
 #define RAILSIM_CONTROLLER_INTERFACE_VERSION 2
-/* Version 2 (railsim 2026-12) added the lateral motions of every body, the dampers' lateral
- * offsets, the bending modes and the measured points; a plugin built for version 1 is refused. */
+/* Version 2 (railsim 2026-12) added the lateral motions of every body, the dampers' directions,
+ * lateral offsets and sharing counts, the bending modes and the measured points; a plugin built
+ * for version 1 is refused. */
 
 #ifdef __cplusplus
 extern "C" {
