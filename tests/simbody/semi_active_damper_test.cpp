@@ -43,21 +43,15 @@ TEST_P(SemiActiveEnergyBalance, InputWorkIsStoredPlusDissipated) {
   options.duration_s = 1.0;
   options.accuracy = 1e-8;
   test::EnergyBalanceWatch watch(simbody);
-  double largest_current = 0.0, semi_active = 0.0, previous_power = 0.0, previous_time = 0.0;
+  test::SemiActiveDamperWatch dampers(simbody);
   int steps = 0;
   const auto begin = std::chrono::steady_clock::now();
   simulateSimbody(simbody, options, [&](const SimTK::State& s) {
     watch(s);
-    double power = 0.0;
-    for (int d = 0; d < simbody.getNumDampers(); ++d) {
-      largest_current = std::max(largest_current, simbody.getDamper(d).getCurrent(s));
-      power += simbody.getDamper(d).getOutput(s).dissipated_power_W;
-    }
-    // Trapezoidal sum of the semi-active dampers' own dissipation: only its size matters here.
-    semi_active += 0.5 * (power + previous_power) * (s.getTime() - previous_time);
-    previous_power = power, previous_time = s.getTime();
+    dampers(s);
     ++steps;
   });
+  const double semi_active = dampers.getDissipated();
   std::printf(
       "  %d step ends in %.2f s; |W - dE - D| <= %.3g J of W up to %.3g J; D = %.3g J, %.3g J of "
       "it in the semi-active dampers\n",
@@ -65,7 +59,7 @@ TEST_P(SemiActiveEnergyBalance, InputWorkIsStoredPlusDissipated) {
       watch.getWorstImbalance(), watch.getLargestWork(), watch.getDissipated(), semi_active);
   EXPECT_GT(steps, 1000);  // at least one per sample
   EXPECT_GT(watch.getLargestWork(), 1.0);
-  EXPECT_GT(largest_current, 0.1);              // the controller did switch the dampers on
+  EXPECT_GT(dampers.getLargestCurrent(), 0.1);  // the controller did switch the dampers on
   EXPECT_TRUE(watch.isDissipationMonotonic());  // every damper dissipates
   // Their share is far above the tolerance, so a balance without them would fail.
   EXPECT_GT(semi_active, 0.01 * watch.getDissipated());

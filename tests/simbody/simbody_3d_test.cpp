@@ -198,19 +198,10 @@ TEST(Simbody3dTest, EightSemiActiveDampersInThreeDimensions) {
     options.duration_s = 0.5;
     options.accuracy = 1e-8;
     test::EnergyBalanceWatch watch(simbody);
-    double semi_active = 0.0, previous_power = 0.0, previous_time = 0.0, largest_current = 0.0;
-    bool dissipative = true;
+    test::SemiActiveDamperWatch dampers(simbody);
     simulateSimbody(simbody, options, [&](const SimTK::State& s) {
       watch(s);
-      double power = 0.0;
-      for (int d = 0; d < simbody.getNumDampers(); ++d) {
-        const ElementOutput out = simbody.getDamper(d).getOutput(s);
-        dissipative = dissipative && out.upper_force_N * out.elongation_rate_m_s <= 0.0;
-        power += out.dissipated_power_W;
-        largest_current = std::max(largest_current, simbody.getDamper(d).getCurrent(s));
-      }
-      semi_active += 0.5 * (power + previous_power) * (s.getTime() - previous_time);
-      previous_power = power, previous_time = s.getTime();
+      dampers(s);
       for (int d = 0; d < 8; d += 2) {  // the primaries: left, then right (file order)
         const double left = simbody.getDamper(d).getRequiredForce(s);
         const double right = simbody.getDamper(d + 1).getRequiredForce(s);
@@ -218,9 +209,9 @@ TEST(Simbody3dTest, EightSemiActiveDampersInThreeDimensions) {
           side_difference[roll] = std::max(side_difference[roll], std::abs(left - right));
       }
     });
-    EXPECT_TRUE(dissipative) << roll;
-    EXPECT_GT(largest_current, 0.1) << roll;
-    EXPECT_GT(semi_active, 0.01 * watch.getDissipated()) << roll;
+    EXPECT_TRUE(dampers.isDissipative()) << roll;
+    EXPECT_GT(dampers.getLargestCurrent(), 0.1) << roll;
+    EXPECT_GT(dampers.getDissipated(), 0.01 * watch.getDissipated()) << roll;
     EXPECT_TRUE(watch.isDissipationMonotonic()) << roll;
     EXPECT_LT(watch.getWorstImbalance(), 1e-6 * watch.getLargestWork())
         << roll << ": " << watch.getWorstImbalance() << " J of " << watch.getLargestWork() << " J";

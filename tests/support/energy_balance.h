@@ -48,6 +48,36 @@ class EnergyBalanceWatch {
   bool monotonic_ = true;
 };
 
+// The semi-active dampers of a controlled run, watched at every step end: their largest current,
+// their own dissipation (a trapezoidal sum of -u_F dL': only its size matters), and whether every
+// one dissipated at every step end (u_F dL' <= 0). Pass watch(state) from simulateSimbody's
+// on_step.
+class SemiActiveDamperWatch {
+ public:
+  explicit SemiActiveDamperWatch(const SimbodyVehicle& vehicle) : vehicle_(vehicle) {}
+
+  void operator()(const SimTK::State& state) {
+    double power = 0.0;
+    for (int d = 0; d < vehicle_.getNumDampers(); ++d) {
+      const ElementOutput out = vehicle_.getDamper(d).getOutput(state);
+      dissipative_ = dissipative_ && out.upper_force_N * out.elongation_rate_m_s <= 0.0;
+      power += out.dissipated_power_W;
+      largest_current_ = std::max(largest_current_, vehicle_.getDamper(d).getCurrent(state));
+    }
+    dissipated_ += 0.5 * (power + previous_power_) * (state.getTime() - previous_time_);
+    previous_power_ = power, previous_time_ = state.getTime();
+  }
+
+  double getLargestCurrent() const { return largest_current_; }
+  double getDissipated() const { return dissipated_; }  // J
+  bool isDissipative() const { return dissipative_; }
+
+ private:
+  const SimbodyVehicle& vehicle_;
+  double largest_current_ = 0.0, dissipated_ = 0.0, previous_power_ = 0.0, previous_time_ = 0.0;
+  bool dissipative_ = true;
+};
+
 struct EnergyBalanceRun {
   double worst_imbalance_J = 0.0, largest_work_J = 0.0;
 };
