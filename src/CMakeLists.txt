@@ -86,9 +86,11 @@ target_link_libraries(railsim_study_file PUBLIC railsim_core tomlplusplus::tomlp
 
 # Studies (thesis chapter 5): the runner over worker threads, the tables, the calibrations.
 add_library(railsim_study STATIC
+  study/result_columns.cpp
   study/study_results.cpp
   study/study_runner.cpp
   study/study_tables.cpp
+  study/sweep_outcome.cpp
   study/study_calibration.cpp
   study/design_parameters.cpp
   study/sweep_file.cpp

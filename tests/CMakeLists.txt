@@ -47,6 +47,7 @@ add_executable(railsim_tests
   study/study_comfort_test.cpp
   study/design_sweep_test.cpp
   study/study_runner_test.cpp
+  study/result_columns_test.cpp
   study/study_calibration_test.cpp
   cli/cli_study_test.cpp
   cli/cli_reliability_test.cpp

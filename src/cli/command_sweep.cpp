@@ -32,68 +32,17 @@
 #include "study/study_runner.h"
 #include "study/study_tables.h"
 #include "study/sweep_file.h"
+#include "study/sweep_outcome.h"
 
 namespace railsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-// What one design gives, per run: everything sweep.csv and the figure show. Plain numbers, so
-// that a rank can send it to the root as text and the root writes what one process would.
-struct RunOutcome {
-  std::string label;
-  double force_ratio = 0.0, support_benefit = 0.0;
-  std::vector<double> acc_variation;         // per table quantity, mean over the speeds
-  std::vector<double> wb_rms, wb_variation;  // per comfort point, mean over the speeds
-  std::vector<double> wz;  // per comfort point, mean over the speeds; empty: records too short
-  double band_peak_Hz = 0.0, band_cut_percent = 0.0, band_low_Hz = 0.0, band_high_Hz = 0.0;
-};
-
-struct DesignOutcome {
-  std::vector<double> values;
-  double bogie_bounce_Hz = 0.0, bending_1_Hz = 0.0;  // 0: the vehicle has no such mode
-  std::vector<RunOutcome> runs;
-};
-
 double findModeFrequency(const std::vector<Mode>& modes, const std::string& name) {
   for (const Mode& m : modes)
     if (m.name == name && m.oscillatory) return m.damped_angular_frequency_rad_s / (2 * M_PI);
   return 0.0;
-}
-
-RunOutcome summarizeRunOverSpeeds(const StudyResults& r, size_t run) {
-  RunOutcome o;
-  o.label = r.study.runs[run].label;
-  o.force_ratio = calcForceRatio(r, run);
-  int supports = 0;
-  for (size_t i = 0; i < r.quantities.size(); ++i) {
-    o.acc_variation.push_back(meanAccelerationVariation(r, run, i));
-    if (r.quantities[i].support) o.support_benefit += o.acc_variation.back(), ++supports;
-  }
-  if (supports > 0) o.support_benefit /= supports;
-  const size_t speeds = r.runs[run].size();
-  for (size_t p = 0; p < r.comfort_points.size(); ++p) {
-    double rms = 0.0, variation = 0.0;
-    for (size_t s = 0; s < speeds; ++s) {
-      const double mine = r.runs[run][s].comfort[p].wb_rms_m_s2;
-      rms += mine;
-      variation += calcVariationPercent(r.runs[0][s].comfort[p].wb_rms_m_s2, mine);
-    }
-    o.wb_rms.push_back(rms / speeds), o.wb_variation.push_back(variation / speeds);
-  }
-  // Every run of a study has the same record length: Wz is there for all of them or none.
-  if (speeds > 0 && !r.comfort_points.empty() && r.runs[run][0].comfort[0].sperling_wz)
-    for (size_t p = 0; p < r.comfort_points.size(); ++p) {
-      double wz = 0.0;
-      for (size_t s = 0; s < speeds; ++s) wz += *r.runs[run][s].comfort[p].sperling_wz / speeds;
-      o.wz.push_back(wz);
-    }
-  for (size_t s = 0; s < speeds; ++s) {
-    const EffectiveBand b = findEffectiveBand(r.runs[0][s], r.runs[run][s]);
-    o.band_peak_Hz += b.peak_Hz / speeds, o.band_cut_percent += b.reduction_percent / speeds;
-    o.band_low_Hz += b.low_Hz / speeds, o.band_high_Hz += b.high_Hz / speeds;
-  }
-  return o;
 }
 
 DesignOutcome runDesign(const SweepDescription& sweep, const VehicleDescription& base, size_t d,
@@ -113,131 +62,34 @@ DesignOutcome runDesign(const SweepDescription& sweep, const VehicleDescription&
   } catch (const SimulationError& e) {
     throw SimulationError("design " + std::to_string(d) + ": " + e.what());
   }
-  for (size_t run = 0; run < results.runs.size(); ++run)
-    design.runs.push_back(summarizeRunOverSpeeds(results, run));
+  design.runs = summarizeSweepRuns(results, makeResultTables(results));
   return design;
 }
 
-// Designs as text between the ranks: numbers with 17 digits (exact), labels with their length.
-void writeNumbers(std::ostream& out, const std::vector<double>& values) {
-  for (double v : values)
-    if (!std::isfinite(v)) throw std::logic_error("sweep: a design's result is not finite");
-  out << values.size();
-  for (double v : values) out << ' ' << formatNumber(v, "%.17g");
-  out << '\n';
-}
+// The figures' two numbers of a run, by their summary cells (result_columns.h): the support
+// points' acceleration variation and the centre's Wb variation; none where the vehicle has no
+// such point.
+struct BenefitCells {
+  std::optional<size_t> support, centre;
+};
 
-std::vector<double> readNumbers(std::istream& in) {
-  size_t n = 0;
-  in >> n;
-  std::vector<double> values(n);
-  for (double& v : values) in >> v;
-  if (!in) throw std::logic_error("sweep: a rank's results are malformed");
-  return values;
-}
-
-std::string serialize(size_t d, const DesignOutcome& design) {
-  std::ostringstream out;
-  out << "design " << d << '\n';
-  writeNumbers(out, design.values);
-  writeNumbers(out, {design.bogie_bounce_Hz, design.bending_1_Hz});
-  out << design.runs.size() << '\n';
-  for (const RunOutcome& r : design.runs) {
-    out << r.label.size() << ' ' << r.label << '\n';
-    writeNumbers(out, {r.force_ratio, r.support_benefit, r.band_peak_Hz, r.band_cut_percent,
-                       r.band_low_Hz, r.band_high_Hz});
-    writeNumbers(out, r.acc_variation);
-    writeNumbers(out, r.wb_rms);
-    writeNumbers(out, r.wb_variation);
-    writeNumbers(out, r.wz);
+BenefitCells findBenefitCells(const std::vector<ResultTable>& tables) {
+  BenefitCells cells;
+  const std::vector<SummaryCell> all = listSummaryCells(tables);
+  for (size_t k = 0; k < all.size(); ++k) {
+    if (all[k].key == "support_acc_variation_percent") cells.support = k;
+    if (all[k].key == "wb_variation_percent_centre") cells.centre = k;
   }
-  return out.str();
+  return cells;
 }
 
-// Every design in `text` (a rank's designs one after the other) into its slot of `designs`.
-void deserialize(const std::string& text, std::vector<DesignOutcome>& designs) {
-  std::istringstream in(text);
-  std::string word;
-  size_t d = 0;
-  while (in >> word >> d) {
-    if (word != "design" || d >= designs.size())
-      throw std::logic_error("sweep: a rank's results are malformed");
-    DesignOutcome& design = designs[d];
-    design.values = readNumbers(in);
-    const std::vector<double> f = readNumbers(in);
-    design.bogie_bounce_Hz = f.at(0), design.bending_1_Hz = f.at(1);
-    size_t runs = 0;
-    in >> runs;
-    design.runs.resize(runs);
-    for (RunOutcome& r : design.runs) {
-      size_t length = 0;
-      in >> length;
-      in.get();  // the space
-      r.label.resize(length);
-      in.read(r.label.data(), static_cast<std::streamsize>(length));
-      const std::vector<double> v = readNumbers(in);
-      r.force_ratio = v.at(0), r.support_benefit = v.at(1), r.band_peak_Hz = v.at(2);
-      r.band_cut_percent = v.at(3), r.band_low_Hz = v.at(4), r.band_high_Hz = v.at(5);
-      r.acc_variation = readNumbers(in);
-      r.wb_rms = readNumbers(in);
-      r.wb_variation = readNumbers(in);
-      r.wz = readNumbers(in);
-    }
-  }
-}
-
-std::string formatCsv(const SweepDescription& sweep, const std::vector<StudyQuantity>& quantities,
-                      const std::vector<ComfortPoint>& points,
-                      const std::vector<DesignOutcome>& designs) {
-  std::ostringstream csv;
-  csv << "design";
-  for (const SweepParameter& p : sweep.parameters) csv << "," << p.name;
-  csv << ",f_bogie_bounce_Hz,f_bending_1_Hz,bogie_bounce_to_bending_1,run,force_ratio,"
-         "support_acc_variation_percent";
-  for (const StudyQuantity& q : quantities) csv << ",acc_variation_percent_" << q.label;
-  for (const ComfortPoint& p : points)
-    csv << ",wb_rms_m_s2_" << p.label << ",wb_variation_percent_" << p.label << ",sperling_wz_"
-        << p.label;
-  csv << ",band_peak_Hz,band_peak_cut_percent,band_low_Hz,band_high_Hz\n";
-  const auto cell = [](double v) { return formatNumber(v); };
-  for (size_t d = 0; d < designs.size(); ++d) {
-    const DesignOutcome& design = designs[d];
-    for (const RunOutcome& r : design.runs) {
-      csv << d;
-      for (double v : design.values) csv << "," << cell(v);
-      // A mode the design does not have (one bogie, an overdamped one): "-".
-      const auto frequency = [&](double f) { return f > 0 ? cell(f) : std::string("-"); };
-      csv << "," << frequency(design.bogie_bounce_Hz) << "," << frequency(design.bending_1_Hz)
-          << ","
-          << (design.bending_1_Hz > 0 && design.bogie_bounce_Hz > 0
-                  ? cell(design.bogie_bounce_Hz / design.bending_1_Hz)
-                  : "-")
-          << "," << r.label << "," << cell(r.force_ratio) << "," << cell(r.support_benefit);
-      for (double v : r.acc_variation) csv << "," << cell(v);
-      for (size_t p = 0; p < r.wb_rms.size(); ++p)
-        csv << "," << cell(r.wb_rms[p]) << "," << cell(r.wb_variation[p]) << ","
-            << (p < r.wz.size() ? cell(r.wz[p]) : "-");
-      if (&r == &design.runs.front()) {
-        csv << ",-,-,-,-\n";  // the passive run has no band against itself
-      } else {
-        csv << "," << cell(r.band_peak_Hz) << "," << cell(r.band_cut_percent) << ","
-            << cell(r.band_low_Hz) << "," << cell(r.band_high_Hz) << "\n";
-      }
-    }
-  }
-  return csv.str();
-}
-
-// The index of the carbody's centre among the comfort points (0 when there is none).
-size_t findCentre(const std::vector<ComfortPoint>& points) {
-  for (size_t p = 0; p < points.size(); ++p)
-    if (points[p].label == "centre") return p;
-  return 0;
+std::optional<double> getBenefit(const SweepRunOutcome& run, std::optional<size_t> cell) {
+  return cell && *cell < run.summary.size() ? run.summary[*cell] : std::nullopt;
 }
 
 // The benefit of each controlled run against the bogie-bounce frequency and against its ratio to
 // the first bending frequency (designs in the order of the frequency).
-Figure makeBenefitFigure(const SweepDescription& sweep, const std::vector<ComfortPoint>& points,
+Figure makeBenefitFigure(const SweepDescription& sweep, const BenefitCells& cells,
                          const std::vector<DesignOutcome>& designs) {
   Figure figure;
   figure.name = "sweep_benefit";
@@ -247,7 +99,6 @@ Figure makeBenefitFigure(const SweepDescription& sweep, const std::vector<Comfor
       "the centre's Wb-weighted RMS variation %, every controlled run, against the "
       "in-phase bogie-bounce frequency and its ratio to the first bending frequency.";
   figure.columns = 2, figure.width_px = 1300, figure.height_px = 900;
-  const size_t centre = findCentre(points);
   std::vector<size_t> order(designs.size());
   for (size_t d = 0; d < order.size(); ++d) order[d] = d;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
@@ -267,11 +118,12 @@ Figure makeBenefitFigure(const SweepDescription& sweep, const std::vector<Comfor
         for (size_t d : order) {
           const DesignOutcome& design = designs[d];
           if (!(design.bogie_bounce_Hz > 0) || (ratio && !(design.bending_1_Hz > 0))) continue;
-          if (comfort && points.empty()) continue;
+          const std::optional<double> y =
+              getBenefit(design.runs[run], comfort ? cells.centre : cells.support);
+          if (!y) continue;
           s.x.push_back(ratio ? design.bogie_bounce_Hz / design.bending_1_Hz
                               : design.bogie_bounce_Hz);
-          s.y.push_back(comfort ? design.runs[run].wb_variation[centre]
-                                : design.runs[run].support_benefit);
+          s.y.push_back(*y);
         }
         if (!s.x.empty()) panel.series.push_back(std::move(s));
       }
@@ -282,7 +134,7 @@ Figure makeBenefitFigure(const SweepDescription& sweep, const std::vector<Comfor
 
 // For a sweep of two parameters: each controlled run's benefit over their grid, as heat maps
 // (support-point accelerations, centre comfort). No panels when a parameter repeats a value.
-Figure makeHeatMapFigure(const SweepDescription& sweep, const std::vector<ComfortPoint>& points,
+Figure makeHeatMapFigure(const SweepDescription& sweep, const BenefitCells& cells,
                          const std::vector<DesignOutcome>& designs) {
   Figure figure;
   figure.name = "sweep_heat";
@@ -302,10 +154,10 @@ Figure makeHeatMapFigure(const SweepDescription& sweep, const std::vector<Comfor
     for (size_t k = 1; k < v.size(); ++k)
       if (!(v[order[a][k]] > v[order[a][k - 1]])) return figure;
   }
-  const size_t centre = findCentre(points);
   const size_t n1 = sweep.parameters[1].values.size();
   for (size_t run = 1; run < designs.front().runs.size(); ++run)
-    for (int comfort = 0; comfort < (points.empty() ? 1 : 2); ++comfort) {
+    for (int comfort = 0; comfort < 2; ++comfort) {
+      if (!(comfort ? cells.centre : cells.support)) continue;
       Panel panel;
       panel.title = designs.front().runs[run].label +
                     (comfort ? ": centre Wb RMS variation" : ": support acc. variation");
@@ -313,14 +165,17 @@ Figure makeHeatMapFigure(const SweepDescription& sweep, const std::vector<Comfor
       panel.heat_label = "[%]";
       for (size_t i : order[0]) panel.heat_x.push_back(sweep.parameters[0].values[i]);
       for (size_t j : order[1]) panel.heat_y.push_back(sweep.parameters[1].values[j]);
+      bool complete = true;  // a design without the number: no panel rather than a hole
       for (size_t i : order[0]) {
         panel.heat_z.emplace_back();
         for (size_t j : order[1]) {
-          const RunOutcome& r = designs[i * n1 + j].runs[run];
-          panel.heat_z.back().push_back(comfort ? r.wb_variation[centre] : r.support_benefit);
+          const std::optional<double> z =
+              getBenefit(designs[i * n1 + j].runs[run], comfort ? cells.centre : cells.support);
+          complete = complete && z;
+          panel.heat_z.back().push_back(z ? *z : 0.0);
         }
       }
-      figure.panels.push_back(std::move(panel));
+      if (complete) figure.panels.push_back(std::move(panel));
     }
   figure.height_px = std::min(16000, 520 * static_cast<int>((figure.panels.size() + 1) / 2));
   return figure;
@@ -333,7 +188,7 @@ bool isSweepOutputName(const std::string& name) {
   return name == "sweep.csv" || name == "sweep.mat";
 }
 
-void printSummary(std::ostream& out, const SweepDescription& sweep,
+void printSummary(std::ostream& out, const SweepDescription& sweep, const BenefitCells& cells,
                   const std::vector<DesignOutcome>& designs) {
   out << std::setw(8) << "design";
   for (const SweepParameter& p : sweep.parameters) out << std::setw(22) << p.name;
@@ -347,7 +202,8 @@ void printSummary(std::ostream& out, const SweepDescription& sweep,
         << frequency(designs[d].bending_1_Hz);
     for (size_t run = 1; run < designs[d].runs.size(); ++run)
       out << "  " << designs[d].runs[run].label << ": "
-          << formatNumber(designs[d].runs[run].support_benefit, "%.2f");
+          << formatResultCell({getBenefit(designs[d].runs[run], cells.support), std::nullopt},
+                              "%.2f");
     out << "\n";
   }
 }
@@ -412,7 +268,7 @@ int runSweep(const std::vector<std::string>& words, std::ostream& out, const Pro
   try {
     size_t done = 0;
     for (size_t d = rank; d < n; d += ranks) {
-      mine += serialize(d, runDesign(sweep, base, d, controls, options));
+      mine += serializeDesign(d, runDesign(sweep, base, d, controls, options));
       if (progress)
         showProgress(
             static_cast<int>(++done), static_cast<int>(own),
@@ -432,17 +288,17 @@ int runSweep(const std::vector<std::string>& words, std::ostream& out, const Pro
     if (parts[r].rfind("failed ", 0) == 0)
       throw SimulationError("MPI rank " + std::to_string(r) + ": " + parts[r].substr(7));
   std::vector<DesignOutcome> designs(n);
-  for (const std::string& part : parts) deserialize(part, designs);
+  for (const std::string& part : parts) deserializeDesigns(part, designs);
 
-  const VehicleLayout layout(base, false);
-  const std::vector<StudyQuantity> quantities = findStudyQuantities(layout);
-  const std::vector<ComfortPoint> points = findComfortPoints(layout);
-  const std::string csv = formatCsv(sweep, quantities, points, designs);
+  // The tables' shape is the base vehicle's (a design parameter changes values, not elements).
+  const std::vector<ResultTable> tables = makeResultTables(describeStudyResults(study, base));
+  const BenefitCells cells = findBenefitCells(tables);
+  const std::string csv = formatSweepCsv(sweep, tables, designs);
   if (formats.csv) writeFileAtomically((staging->getPath() / "sweep.csv").string(), csv);
   if (formats.mat) writeMatFileFromCsv((staging->getPath() / "sweep.mat").string(), csv);
-  const Figure figure = makeBenefitFigure(sweep, points, designs);
+  const Figure figure = makeBenefitFigure(sweep, cells, designs);
   if (n >= 2 && !figure.panels.empty()) renderFigure(figure, staging->getPath().string());
-  const Figure heat = makeHeatMapFigure(sweep, points, designs);
+  const Figure heat = makeHeatMapFigure(sweep, cells, designs);
   if (!heat.panels.empty()) renderFigure(heat, staging->getPath().string());
   if (const int signal = InterruptGuard::getSignal()) throw StudyInterrupted(signal);
   const std::vector<fs::path> files = staging->commit();
@@ -451,7 +307,7 @@ int runSweep(const std::vector<std::string>& words, std::ostream& out, const Pro
       << " runs x " << study.speeds_m_s.size() << " speeds on " << group.describe()
       << ", base study " << study.path << "\n"
       << "wrote " << files.size() << " files to " << out_dir.string() << "\n\n";
-  printSummary(out, sweep, designs);
+  printSummary(out, sweep, cells, designs);
   return 0;
 }
 

@@ -6,14 +6,10 @@
 
 #include "analysis/spectrum.h"
 #include "model/number_text.h"
-#include "study/study_tables.h"
+#include "study/result_columns.h"
 
 namespace railsim {
 namespace {
-
-std::string formatCell(double value) {
-  return formatNumber(value, "%.4g");
-}
 
 // A table row: a header cell, then one cell per value.
 void writeRow(std::ostream& out, const std::string& head, const std::vector<std::string>& cells,
@@ -42,73 +38,29 @@ void writeModes(std::ostream& out, const std::vector<Mode>& modes) {
   out << "</table>\n";
 }
 
-// Per speed: displacement and acceleration RMS of every quantity, each controlled run followed
-// by its variation %, then the dampers' RMS force.
-void writeRms(std::ostream& out, const StudyResults& results) {
+void writeGrid(std::ostream& out, const ResultGrid& grid) {
+  writeRow(out, grid.title, grid.headers, "th");
+  if (!grid.units.empty()) writeRow(out, "", grid.units, "th");
+  for (const ResultGrid::Row& row : grid.rows) writeRow(out, row.label, row.cells);
+}
+
+// Per speed, every table of the study (result_columns.h) as the terminal shows it, then the
+// summary over the speeds.
+void writeTables(std::ostream& out, const StudyResults& results,
+                 const std::vector<ResultTable>& tables) {
   const StudyDescription& study = results.study;
   out << "<h2 id=\"rms\">RMS after " << formatNumber(study.settle_s, "%g")
       << " s, and variation % = 100 (rms_P - rms_C) / rms_P</h2>\n";
   for (size_t s = 0; s < study.speeds_m_s.size(); ++s) {
     out << "<h3>" << formatNumber(study.speeds_m_s[s] * 3.6, "%g") << " km/h</h3>\n";
     out << "<table class=\"rms\">\n";
-    for (bool acceleration : {false, true}) {
-      std::vector<std::string> head;
-      for (const StudyQuantity& q : results.quantities)
-        head.push_back(q.label + " [" + (acceleration ? q.acceleration_unit : q.unit) + "]");
-      writeRow(out, acceleration ? "accelerations" : "displacements", head, "th");
-      for (size_t r = 0; r < study.runs.size(); ++r) {
-        const RunSummary& run = results.runs[r][s];
-        const std::vector<double>& rms = acceleration ? run.acceleration_rms : run.displacement_rms;
-        const std::vector<double>& passive = acceleration ? results.runs[0][s].acceleration_rms
-                                                          : results.runs[0][s].displacement_rms;
-        std::vector<std::string> cells, variation;
-        for (size_t i = 0; i < rms.size(); ++i) {
-          cells.push_back(formatCell(rms[i]));
-          variation.push_back(formatCell(calcVariationPercent(passive[i], rms[i])));
-        }
-        writeRow(out, study.runs[r].label, cells);
-        if (r > 0) writeRow(out, "variation [%]", variation);
-      }
-    }
-    if (!results.dampers.empty()) {
-      std::vector<std::string> head;
-      for (const DamperChannels& d : results.dampers) head.push_back(d.name);
-      head.push_back("mean"), head.push_back("ratio");
-      writeRow(out, "damper force RMS [N]", head, "th");
-      const double passive = calcMeanDamperForce(results.runs[0][s]);
-      for (size_t r = 0; r < study.runs.size(); ++r) {
-        const RunSummary& run = results.runs[r][s];
-        std::vector<std::string> cells;
-        for (double f : run.damper_force_rms) cells.push_back(formatCell(f));
-        const double mean = calcMeanDamperForce(run);
-        cells.push_back(formatCell(mean));
-        cells.push_back(passive > 0.0 ? formatCell(mean / passive) : "-");
-        writeRow(out, study.runs[r].label, cells);
-      }
-    }
-    if (!results.comfort_points.empty()) {
-      std::vector<std::string> head;
-      for (const ComfortPoint& p : results.comfort_points)
-        head.push_back(p.label + " Wb RMS [m/s^2]");
-      for (const ComfortPoint& p : results.comfort_points) head.push_back(p.label + " N_MV,z");
-      for (const ComfortPoint& p : results.comfort_points)
-        head.push_back(p.label + " Wz (" + getSperlingMethodName(study.sperling) + ")");
-      writeRow(out, "ride comfort (EN 12299, Sperling; vertical)", head, "th");
-      for (size_t r = 0; r < study.runs.size(); ++r) {
-        std::vector<std::string> cells;
-        for (const ComfortSummary& c : results.runs[r][s].comfort)
-          cells.push_back(formatCell(c.wb_rms_m_s2));
-        for (const ComfortSummary& c : results.runs[r][s].comfort)
-          cells.push_back(c.mean_comfort.blocks > 0 ? formatCell(c.mean_comfort.index) + " (" +
-                                                          c.mean_comfort.comfort_class + ")"
-                                                    : "-");
-        for (const ComfortSummary& c : results.runs[r][s].comfort)
-          cells.push_back(c.sperling_wz ? formatCell(*c.sperling_wz) : "-");
-        writeRow(out, study.runs[r].label, cells);
-      }
-    }
+    for (const ResultTable& table : tables)
+      for (const ResultGrid& grid : layOutResultTable(table, results, s)) writeGrid(out, grid);
     out << "</table>\n";
   }
+  out << "<h3>Mean over the speeds</h3>\n<table class=\"summary\">\n";
+  for (const ResultGrid& grid : layOutSummary(tables, results)) writeGrid(out, grid);
+  out << "</table>\n";
 }
 
 }  // namespace
@@ -141,6 +93,12 @@ std::string escapeHtml(const std::string& text) {
 
 std::string formatReportHtml(const StudyResults& results, const VehicleDescription& vehicle,
                              const std::vector<Mode>& modes, const std::vector<Figure>& figures) {
+  return formatReportHtml(results, vehicle, modes, figures, makeResultTables(results));
+}
+
+std::string formatReportHtml(const StudyResults& results, const VehicleDescription& vehicle,
+                             const std::vector<Mode>& modes, const std::vector<Figure>& figures,
+                             const std::vector<ResultTable>& tables) {
   const StudyDescription& study = results.study;
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
@@ -166,7 +124,7 @@ std::string formatReportHtml(const StudyResults& results, const VehicleDescripti
     out << "<li><a href=\"#" << escapeHtml(f.name) << "\">" << escapeHtml(f.title) << "</a></li>\n";
   out << "</ul>\n";
   writeModes(out, modes);
-  writeRms(out, results);
+  writeTables(out, results, tables);
   out << "<h2 id=\"figures\">Figures</h2>\n";
   for (const Figure& f : figures)
     out << "<figure id=\"" << escapeHtml(f.name) << "\">\n<img src=\"" << escapeHtml(f.name)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/spectrum.h"
 #include "model/free_free_beam.h"
 #include "run/simulation_options.h"
 
@@ -24,6 +25,25 @@ double calcFiniteRms(const TimeHistory& history, const std::string& name, size_t
       throw SimulationError("channel " + name + " is not finite at t = " +
                             std::to_string(history.columns[0][k]) + " s");
   return calcRms(x, first);
+}
+
+double meanOverSpeeds(const StudyResults& results, size_t run) {
+  double sum = 0.0;
+  for (const RunSummary& s : results.runs[run]) sum += calcMeanDamperForce(s);
+  return sum / results.runs[run].size();
+}
+
+// The sum over the support points of their PSDs, each bin averaged with its neighbours (5 bins).
+std::vector<double> calcSmoothedSupportPsd(const RunSummary& run) {
+  const size_t n = run.support_psd[0].psd.size();
+  std::vector<double> sum(n, 0.0), smooth(n, 0.0);
+  for (const Spectrum& s : run.support_psd)
+    for (size_t k = 0; k < n; ++k) sum[k] += s.psd[k];
+  for (size_t k = 0; k < n; ++k) {
+    const size_t first = k < 2 ? 0 : k - 2, last = std::min(n - 1, k + 2);
+    for (size_t j = first; j <= last; ++j) smooth[k] += sum[j] / (last - first + 1);
+  }
+  return smooth;
 }
 
 }  // namespace
@@ -177,6 +197,39 @@ RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuant
     summary.comfort.push_back(comfort);
   }
   return summary;
+}
+
+double meanAccelerationVariation(const StudyResults& results, size_t run, size_t quantity) {
+  double sum = 0.0;
+  for (size_t s = 0; s < results.runs[run].size(); ++s)
+    sum += calcVariationPercent(results.runs[0][s].acceleration_rms[quantity],
+                                results.runs[run][s].acceleration_rms[quantity]);
+  return sum / results.runs[run].size();
+}
+
+EffectiveBand findEffectiveBand(const RunSummary& passive, const RunSummary& controlled) {
+  EffectiveBand band;
+  if (passive.support_psd.empty() || controlled.support_psd.empty()) return band;
+  const std::vector<double> p = calcSmoothedSupportPsd(passive),
+                            c = calcSmoothedSupportPsd(controlled);
+  const std::vector<double>& f = passive.support_psd[0].frequency_Hz;
+  const auto ratio = [&](size_t k) { return p[k] > 0.0 ? c[k] / p[k] : 1.0; };
+  size_t best = 1;
+  for (size_t k = 1; k < f.size() && f[k] < 40.0; ++k)
+    if (ratio(k) < ratio(best)) best = k;
+  size_t low = best, high = best;
+  while (low > 0 && ratio(low - 1) < 1.0) --low;
+  while (high + 1 < f.size() && ratio(high + 1) < 1.0) ++high;
+  band.peak_Hz = f[best];
+  band.reduction_percent = 100.0 * (1.0 - ratio(best));
+  band.low_Hz = f[low];
+  band.high_Hz = f[high];
+  return band;
+}
+
+double calcForceRatio(const StudyResults& results, size_t run) {
+  const double passive = meanOverSpeeds(results, 0);
+  return passive > 0.0 ? meanOverSpeeds(results, run) / passive : 0.0;
 }
 
 double calcMeanDamperForce(const RunSummary& summary) {

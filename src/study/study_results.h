@@ -93,4 +93,21 @@ struct StudyResults {
   double wall_s = 0.0;
 };
 
+// Ratio of a run's mean damper force RMS, averaged over the speeds, to the passive run's (the
+// thesis's 3.13 for SkyHook on configuration 1). 0 when the vehicle has no semi-active damper.
+double calcForceRatio(const StudyResults& results, size_t run);
+
+// Mean over the speeds of the variation % of a quantity's acceleration RMS.
+double meanAccelerationVariation(const StudyResults& results, size_t run, size_t quantity);
+
+// Where a controlled run's support-point accelerations (the sum of their PSDs) are below the
+// passive run's: the largest reduction below 40 Hz, and the contiguous band around it where the
+// ratio of the PSDs, each averaged over 5 bins, stays below 1 (the thesis's "effective region",
+// Figs. 5.3, 5.9). All zero without support points.
+struct EffectiveBand {
+  double peak_Hz = 0.0, reduction_percent = 0.0;  // 100 (1 - controlled / passive) at the peak
+  double low_Hz = 0.0, high_Hz = 0.0;
+};
+EffectiveBand findEffectiveBand(const RunSummary& passive, const RunSummary& controlled);
+
 }  // namespace railsim

@@ -43,6 +43,17 @@ std::vector<size_t> selectHistoryColumns(const TimeHistory& history, const Study
 
 }  // namespace
 
+StudyResults describeStudyResults(const StudyDescription& study,
+                                  const VehicleDescription& vehicle) {
+  const VehicleLayout passive(vehicle, false);
+  StudyResults results;
+  results.study = study;
+  results.quantities = findStudyQuantities(passive);
+  results.dampers = findDamperChannels(vehicle);
+  results.comfort_points = findComfortPoints(passive);
+  return results;
+}
+
 StudyResults runStudy(const StudyDescription& study, const VehicleDescription& vehicle,
                       const std::vector<std::optional<ControlOptions>>& controls,
                       const StudyRunOptions& options) {
@@ -50,11 +61,7 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
   const VehicleLayout passive(vehicle, false);
   const bool any_control = controls.size() > 1;
   const VehicleLayout semi_active(vehicle, any_control);
-  StudyResults results;
-  results.study = study;
-  results.quantities = findStudyQuantities(passive);
-  results.dampers = findDamperChannels(vehicle);
-  results.comfort_points = findComfortPoints(passive);
+  StudyResults results = describeStudyResults(study, vehicle);
   const size_t n_runs = study.runs.size(), n_speeds = study.speeds_m_s.size();
   results.runs.assign(n_runs, std::vector<RunSummary>(n_speeds));
 

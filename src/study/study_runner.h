@@ -42,6 +42,10 @@ class StudyInterrupted : public std::runtime_error {
   int signal_;
 };
 
+// What a study of `vehicle` measures (its quantities, dampers and comfort points), without runs:
+// the shape of its results, and of its tables (result_columns.h).
+StudyResults describeStudyResults(const StudyDescription& study, const VehicleDescription& vehicle);
+
 // controls[r] is the resolved control of study.runs[r] (nullopt for the passive run). After a
 // failure no new pair starts; once every worker has stopped, the error of the first failed pair
 // in (run, speed) order is thrown, SimulationError and ControllerRunError with the run and speed

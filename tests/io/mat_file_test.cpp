@@ -327,9 +327,12 @@ TEST_F(MatFileTest, StudyCsvFilesReadBack) {
     writeMatFileFromCsv(path, csv);
     expectSameTable(readMatFile(path), parseCsvTable(csv, name));
   }
-  // forces.csv: labels and the mean row's empty channel are text, the speeds and forces numbers.
+  // forces.csv: labels and the mean row's empty channel are text, the speeds and forces numbers;
+  // the ratio, "-" on a damper's row, is text.
   const MatTable forces = readMatFile(pathOf("forces.csv.mat"));
-  ASSERT_EQ(forces.columns.size(), 5u);
+  ASSERT_EQ(forces.columns.size(), 6u);
+  EXPECT_EQ(forces.columns[5].name, "ratio");
+  EXPECT_FALSE(forces.columns[5].numeric);
   EXPECT_TRUE(forces.columns[0].numeric);
   EXPECT_EQ(forces.columns[0].values.front(), 80.0);
   EXPECT_FALSE(forces.columns[1].numeric);
