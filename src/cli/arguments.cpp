@@ -77,6 +77,17 @@ double Arguments::getPositive(const std::string& option, double fallback, double
   return value;
 }
 
+double Arguments::getNumberIn(const std::string& option, double fallback, double min,
+                              bool min_closed, double max) const {
+  if (!has(option)) return fallback;
+  double value = 0.0;
+  if (!parseNumber(get(option), value) || !(min_closed ? value >= min : value > min) || value > max)
+    throw UsageError("option " + option + " expects a number in " + (min_closed ? "[" : "(") +
+                     formatNumber(min) + ", " + formatNumber(max) + "], got \"" + get(option) +
+                     "\"");
+  return value;
+}
+
 std::vector<double> Arguments::getPositiveList(const std::string& option,
                                                const std::string& fallback, double max) const {
   const std::string text = get(option, fallback);

@@ -34,6 +34,9 @@ class Arguments {
   // range, so that no absurd value reaches the physics. Throw UsageError otherwise.
   double getNumber(const std::string& option, double fallback, double min, double max) const;
   double getPositive(const std::string& option, double fallback, double max) const;
+  // A number in (min, max], or [min, max] when min_closed.
+  double getNumberIn(const std::string& option, double fallback, double min, bool min_closed,
+                     double max) const;
   std::vector<double> getPositiveList(const std::string& option, const std::string& fallback,
                                       double max) const;
 

@@ -67,11 +67,18 @@ std::optional<ControlOptions> getControlOptions(const Arguments& args) {
   if (name.empty()) throw UsageError("--controller expects passive, a plugin name or a path");
   ControlRequest request;
   request.controller = name;
-  request.kpc = args.getPositive("--kpc", request.kpc, 1e3);
-  request.sample_time_s = args.getPositive("--sample-time", request.sample_time_s, 1.0);
-  if (args.has("--accel-filter"))
-    request.acceleration_filter_Hz = args.getPositive("--accel-filter", 1.0, 1e4);
-  if (args.has("--tau")) request.time_constant_s = args.getPositive("--tau", 1.0, 100.0);
+  // A control value out of its range is one line (the usage is not what is wrong).
+  try {
+    for (const ControlOptionSpec& spec : kControlOptionSpecs)
+      if (args.has(spec.flag))
+        setControlOption(request, spec.option,
+                         args.getNumberIn(spec.flag, 0.0, spec.min, spec.min_closed, spec.max));
+    checkControlRequest(request, args.getPositive("--dt", 1e-3, 1.0), [](ControlOption option) {
+      return std::string("option ") + getControlOptionSpec(option).flag;
+    });
+  } catch (const std::exception& e) {
+    throw ControllerSetupError(e.what());
+  }
   request.parameters = getParameters(args);
   return makeControlOptions(request);
 }

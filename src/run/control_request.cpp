@@ -1,9 +1,59 @@
 #include "run/control_request.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace railsim {
+
+const ControlOptionSpec& getControlOptionSpec(ControlOption option) {
+  for (const ControlOptionSpec& spec : kControlOptionSpecs)
+    if (spec.option == option) return spec;
+  throw std::logic_error("a control option without its spec");
+}
+
+bool isInRange(const ControlOptionSpec& spec, double value) {
+  return (spec.min_closed ? value >= spec.min : value > spec.min) && value <= spec.max;
+}
+
+std::string describeRange(const ControlOptionSpec& spec) {
+  return (spec.min_closed ? "[" : "(") + formatNumber(spec.min) + ", " + formatNumber(spec.max) +
+         "]" + (*spec.unit ? std::string(" ") + spec.unit : "");
+}
+
+void setControlOption(ControlRequest& request, ControlOption option, double value) {
+  switch (option) {
+    case ControlOption::kKpc:
+      request.kpc = value;
+      return;
+    case ControlOption::kSampleTime:
+      request.sample_time_s = value;
+      return;
+    case ControlOption::kAccelerationFilter:
+      request.acceleration_filter_Hz = value;
+      return;
+    case ControlOption::kTimeConstant:
+      request.time_constant_s = value;
+      return;
+  }
+  throw std::logic_error("an unknown control option");
+}
+
+void checkControlRequest(const ControlRequest& request, double output_interval_s,
+                         const std::function<std::string(ControlOption)>& name) {
+  const double samples = request.sample_time_s / output_interval_s;
+  if (std::abs(samples - std::round(samples)) > 1e-9 * samples || std::round(samples) < 1)
+    throw std::invalid_argument(
+        name(ControlOption::kSampleTime) + ": expected a whole multiple of the output interval (" +
+        formatNumber(output_interval_s) + " s), got " + formatNumber(request.sample_time_s));
+  const double nyquist = 0.5 / request.sample_time_s;
+  if (request.acceleration_filter_Hz && !(*request.acceleration_filter_Hz < nyquist))
+    throw std::invalid_argument(name(ControlOption::kAccelerationFilter) +
+                                ": expected a cut-off below half the sample rate (" +
+                                formatNumber(nyquist) + " Hz), got " +
+                                formatNumber(*request.acceleration_filter_Hz));
+}
 
 ControlOptions makeControlOptions(const ControlRequest& request) {
   ControlOptions control;

@@ -48,18 +48,20 @@ SampledControl::SampledControl(const VehicleLayout& layout, const ControlOptions
                                describe(output_interval_s) + " s");
   options_.sample_time_s = std::lround(ratio) * output_interval_s;
   if (!(options.kpc > 0.0) || !(options.kpc <= kMaxKpc))
-    throw ControllerSetupError(who + "--kpc must lie in (0, " + describe(kMaxKpc) + "], got " +
-                               describe(options.kpc));
+    throw ControllerSetupError(who + "K_PC (--kpc, a study's kpc) must lie in (0, " +
+                               describe(kMaxKpc) + "], got " + describe(options.kpc));
   const double nyquist = 0.5 / options_.sample_time_s;
   if (!(options.acceleration_filter_Hz > 0.0) || !(options.acceleration_filter_Hz < nyquist))
     throw ControllerSetupError(who +
-                               "--accel-filter, the acceleration filter's cut-off, must lie "
+                               "the acceleration filter's cut-off (--accel-filter, a study's "
+                               "acceleration_filter_Hz) must lie "
                                "in (0, " +
                                describe(nyquist) + ") Hz (half the sample rate), got " +
                                describe(options.acceleration_filter_Hz));
   if (!(options.time_constant_s == 0.0 || options.time_constant_s >= kMinTimeConstant_s))
-    throw ControllerSetupError(who + "--tau must be at least " + describe(kMinTimeConstant_s) +
-                               " s, got " + describe(options.time_constant_s));
+    throw ControllerSetupError(
+        who + "the current's time constant (--tau, a study's time_constant_s) must be at least " +
+        describe(kMinTimeConstant_s) + " s, got " + describe(options.time_constant_s));
   if (layout.getSemiActiveDampers().empty())
     throw ControllerSetupError(who + "the model " + vehicle.source_file +
                                " has no <rail:semi_active_damper> to control");

@@ -65,18 +65,21 @@ void readRun(const TableReader& reader, int entry, double output_interval_s,
   if (request.controller == "passive")
     reader.fail(reader.find("controller"), "controller",
                 "the passive run is always made (it is the reference); list controllers only");
-  request.sample_time_s = reader.getNumber("sample_time_s", output_interval_s, 0.0, 1.0);
-  const double samples = request.sample_time_s / output_interval_s;
-  if (std::abs(samples - std::round(samples)) > 1e-9 * samples || std::round(samples) < 1)
-    reader.fail(reader.find("sample_time_s"), "sample_time_s",
-                "expected a whole multiple of output_interval_s (" +
-                    formatNumber(output_interval_s) + " s), got " +
-                    formatNumber(request.sample_time_s));
-  if (reader.has("acceleration_filter_Hz"))
-    request.acceleration_filter_Hz =
-        reader.getNumber("acceleration_filter_Hz", 1.0, 0.0, 0.4999 / request.sample_time_s);
-  if (reader.has("time_constant_s"))
-    request.time_constant_s = reader.getNumber("time_constant_s", 1.0, 1e-4, 100.0, true);
+  request.sample_time_s = output_interval_s;  // the study file's default
+  for (const ControlOptionSpec& spec : kControlOptionSpecs) {
+    if (!reader.has(spec.key)) continue;
+    if (spec.option == ControlOption::kKpc) continue;  // one value or a list: below
+    setControlOption(request, spec.option,
+                     reader.getNumber(spec.key, 0.0, spec.min, spec.max, spec.min_closed));
+  }
+  try {
+    checkControlRequest(request, output_interval_s,
+                        [](ControlOption option) { return getControlOptionSpec(option).key; });
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string key = what.substr(0, what.find(':'));
+    reader.fail(reader.find(key), key, what.substr(what.find(':') + 2));
+  }
   if (const toml::table* parameters = reader.getTable("parameters"))
     for (const auto& [key, node] : *parameters) {
       const TableReader p(reader.getPath(), *parameters, "run.parameters.");
@@ -86,7 +89,8 @@ void readRun(const TableReader& reader, int entry, double output_interval_s,
                "expected a magnitude up to " + formatNumber(kMaxControllerParameter));
       request.parameters[std::string(key.str())] = value;
     }
-  std::vector<double> kpcs = reader.getPositiveList("kpc", 1000.0, false);
+  const ControlOptionSpec& kpc_spec = getControlOptionSpec(ControlOption::kKpc);
+  std::vector<double> kpcs = reader.getPositiveList(kpc_spec.key, kpc_spec.max, false);
   if (kpcs.empty()) kpcs.push_back(request.kpc);
   const std::string label = reader.getString("label", request.controller);
   for (double kpc : kpcs) {

@@ -15,7 +15,9 @@
 #include <vector>
 
 #include "io/time_history_csv.h"
+#include "model/number_text.h"
 #include "railsim_controller.h"
+#include "run/control_request.h"
 #include "support/cli_runner.h"
 #include "support/controlled_run.h"
 #include "support/test_directory.h"
@@ -224,19 +226,33 @@ TEST_F(CliControlTest, ControlOptionsNeedAController) {
 TEST_F(CliControlTest, SampleTimeMustBeAWholeMultipleOfTheOutputInterval) {
   expectFailure(
       simulate("--controller skyhook --sample-time 0.0015 --dt 0.001"), 2,
-      {"the sample time 0.0015 s", "must be a whole multiple of the output interval, 0.001 s"});
-  expectFailure(
-      simulate("--controller skyhook --sample-time 0.0005 --dt 0.001"), 2,
-      {"the sample time 0.0005 s", "must be a whole multiple of the output interval, 0.001 s"});
+      {"railsim: option --sample-time: expected a whole multiple of the output interval (0.001 s), "
+       "got 0.0015"});
+  expectFailure(simulate("--controller skyhook --sample-time 0.0005 --dt 0.001"), 2,
+                {"railsim: option --sample-time: expected a whole multiple", "got 0.0005"});
   // 2 ms on a 1 ms record is fine.
   EXPECT_EQ(simulate("--controller skyhook --sample-time 0.002 --dt 0.001").status, 0);
+}
+
+// Every control option of the one table (run/control_request.h): a value past either end of its
+// range is one line naming the flag and the range; the ends themselves pass the parsing.
+TEST_F(CliControlTest, EachControlOptionIsCheckedAgainstItsRangeByItsFlag) {
+  for (const ControlOptionSpec& spec : kControlOptionSpecs) {
+    const std::string range = std::string(spec.min_closed ? "[" : "(") + formatNumber(spec.min) +
+                              ", " + formatNumber(spec.max) + "]";
+    for (const double bad : {spec.min_closed ? spec.min * 0.5 : spec.min, spec.max * 2})
+      expectFailure(
+          simulate(std::string("--controller skyhook ") + spec.flag + " " + formatNumber(bad)), 2,
+          {std::string("railsim: option ") + spec.flag + " expects a number in " + range});
+  }
 }
 
 TEST_F(CliControlTest, AccelerationFilterMustBeBelowHalfTheSampleRate) {
   for (const char* engine : {"statespace", "simbody"})
     expectFailure(simulate(std::string("--controller add --accel-filter 600 --engine ") + engine),
                   2,
-                  {"railsim: controller \"add\"", "acceleration filter", "(0, 500) Hz", "got 600"});
+                  {"railsim: option --accel-filter: expected a cut-off below half the sample rate "
+                   "(500 Hz), got 600"});
   expectFailure(simulate("--controller add --accel-filter 500"), 2, {"got 500"});
 }
 
@@ -245,7 +261,7 @@ TEST_F(CliControlTest, AccelerationFilterMustBeBelowHalfTheSampleRate) {
 TEST_F(CliControlTest, TimeConstantsTooShortAreRefused) {
   for (const char* engine : {"statespace", "simbody"})
     expectFailure(simulate(std::string("--controller skyhook --tau 1e-5 --engine ") + engine), 2,
-                  {"railsim: controller \"skyhook\": --tau must be at least 0.0001 s"});
+                  {"railsim: option --tau expects a number in [0.0001, 100], got \"1e-5\""});
   expectFailure(simulate("--controller skyhook --tau 2e-4 --substeps 1"), 2,
                 {"railsim: the current's time constant 0.0002 s", "step 0.001 s", "--substeps"});
   EXPECT_EQ(simulate("--controller skyhook --tau 2e-4 --engine simbody").status, 0);

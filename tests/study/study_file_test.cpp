@@ -10,6 +10,8 @@
 #include <fstream>
 
 #include "model/model_error.h"
+#include "model/number_text.h"
+#include "run/control_request.h"
 #include "support/test_paths.h"
 
 namespace railsim {
@@ -138,12 +140,24 @@ TEST_F(StudyFileTest, EachBadFileNamesItsLineAndKey) {
        "commas and quotes are not allowed"},
       {head() + "run = 3\n" + track_, ":4: run: expected [[run]] tables"},
       {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\nsample_time_s = 0.0015\n",
-       ":8: run.sample_time_s: expected a whole multiple of output_interval_s (0.001 s)"},
+       ":8: run.sample_time_s: expected a whole multiple of the output interval (0.001 s), got "
+       "0.0015"},
       {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\nacceleration_filter_Hz = 600\n",
-       ":8: run.acceleration_filter_Hz: expected a number in (0, 499.9]"},
+       ":8: run.acceleration_filter_Hz: expected a cut-off below half the sample rate (500 Hz), "
+       "got 600"},
       {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\ntime_constant_s = 1e-6\n",
        ":8: run.time_constant_s: expected a number in [0.0001, 100]"},
   };
+  // Every control option of the one table (run/control_request.h), past its largest value: one
+  // line with the study file's line and key and the option's largest value.
+  for (const ControlOptionSpec& spec : kControlOptionSpecs) {
+    const std::string message = loadError(head() + track_ + "[[run]]\ncontroller = \"skyhook\"\n" +
+                                          spec.key + " = " + formatNumber(spec.max * 2) + "\n");
+    EXPECT_NE(message.find(std::string(":8: run.") + spec.key + ": expected "), std::string::npos)
+        << message;
+    EXPECT_NE(message.find(formatNumber(spec.max) + "]"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
   for (const auto& c : cases) {
     const std::string message = loadError(c.text);
     EXPECT_EQ(message.rfind(path_ + ":", 0), 0u) << message;
