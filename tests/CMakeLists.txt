@@ -48,6 +48,7 @@ add_executable(railsim_tests
   study/design_sweep_test.cpp
   study/study_runner_test.cpp
   study/result_columns_test.cpp
+  study/study_3d_test.cpp
   study/study_calibration_test.cpp
   cli/cli_study_test.cpp
   cli/cli_reliability_test.cpp
@@ -116,7 +117,7 @@ add_test(NAME validate_config1_3d_3d_skyhook
 
 # The shipped chapter-5 studies (state-space engine) and the K_PC sweep: each prints its tables and
 # writes its CSVs into the build tree.
-foreach(study section_5_1 section_5_2 section_5_3 section_5_4 kpc_sweep_5_1)
+foreach(study section_5_1 section_5_2 section_5_3 section_5_4 kpc_sweep_5_1 config1_3d)
   add_test(NAME study_${study}
            COMMAND railsim study studies/${study}.toml --out ${CMAKE_CURRENT_BINARY_DIR}/${study}_results
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -162,4 +162,14 @@ MeanComfort calcMeanComfortVertical(const std::vector<double>& time_s,
   return comfort;
 }
 
+MeanComfort calcMeanComfort(const std::vector<double>& time_s,
+                            const std::vector<double>& lateral_wd,
+                            const std::vector<double>& vertical_wb, double from_s, double block_s) {
+  MeanComfort comfort = calcMeanComfortVertical(time_s, vertical_wb, from_s, block_s);
+  comfort.a95_lateral_m_s2 = calcMeanComfortVertical(time_s, lateral_wd, from_s, block_s).a95_m_s2;
+  comfort.index = 6.0 * std::hypot(comfort.a95_lateral_m_s2, comfort.a95_m_s2);
+  comfort.comfort_class = getComfortClass(comfort.index);
+  return comfort;
+}
+
 }  // namespace railsim

@@ -59,14 +59,24 @@ RunningRms calcRunningRms(const std::vector<double>& time_s, const std::vector<d
 // it is that block. Blocks start at `from_s`; a last, incomplete block is left out. Throws
 // std::invalid_argument when not one whole block fits.
 struct MeanComfort {
-  double a95_m_s2 = 0.0;
-  double index = 0.0;  // N_MV (vertical part)
+  double a95_m_s2 = 0.0;          // vertical (Wb)
+  double a95_lateral_m_s2 = 0.0;  // lateral (Wd); 0 in the vertical part alone
+  double index = 0.0;             // N_MV
   int blocks = 0;
   std::string comfort_class;
 };
 MeanComfort calcMeanComfortVertical(const std::vector<double>& time_s,
                                     const std::vector<double>& weighted, double from_s,
                                     double block_s = kComfortBlock_s);
+
+// EN 12299's mean comfort index with its lateral term: N_MV = 6 sqrt(a_YP95^2 + a_ZP95^2), each
+// 95th percentile as above (lateral: the Wd-weighted lateral acceleration, vertical: the
+// Wb-weighted vertical one). The longitudinal term a_XP95 (Wd) is left out: railsim's vehicles
+// have no longitudinal motion. Throws as calcMeanComfortVertical.
+MeanComfort calcMeanComfort(const std::vector<double>& time_s,
+                            const std::vector<double>& lateral_wd,
+                            const std::vector<double>& vertical_wb, double from_s,
+                            double block_s = kComfortBlock_s);
 
 // The whole blocks of block_s that fit from the first sample at or after from_s (time_s at a
 // uniform step): what calcMeanComfortVertical needs at least one of.

@@ -95,33 +95,17 @@ void writeHistories(const std::vector<TimeHistory>& histories,
 // level): ERRI B176's alignment and cross-level, synthesized once from the seed and repeating with
 // its period, the whole vehicle on it from the start. In 3d its streams are the seed's third and
 // fourth, so that it is independent of a random vertical profile drawn from the seed's first.
-struct LateralTrackInput {
-  std::string name;
-  std::shared_ptr<const TrackProfile> alignment, cross_level;  // null for "none"
-};
-
 LateralTrackInput makeLateralTrack(const Arguments& args, Plane plane) {
   const char* option = plane == Plane::kLateral ? "--track" : "--lateral-track";
-  LateralTrackInput input{args.get(option, "ore-b176-low"), nullptr, nullptr};
-  if (plane == Plane::k3d && input.name == "none") return input;
-  const LateralTrackSpectrum* spectrum = nullptr;
+  const std::string name = args.get(option, "ore-b176-low");
+  if (plane == Plane::kLateral && name == "none")
+    throw UsageError("--track: the lateral plane needs a track (ore-b176-low or ore-b176-high)");
   try {
-    spectrum = &findLateralTrackSpectrum(input.name);
+    return makeLateralTrackInput(name, getProfileSynthesis(args), plane == Plane::k3d);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string(option) + ": " + e.what() +
                      (plane == Plane::k3d ? " (or none)" : ""));
   }
-  ProfileSynthesis synthesis = getProfileSynthesis(args);
-  if (plane == Plane::k3d) synthesis.seed += 2000006u;
-  const LateralTrack track = synthesizeLateralTrack(*spectrum, synthesis);
-  const auto wrap = [&](const TabulatedProfile& table) {
-    auto source = std::make_shared<TabulatedProfile>(table);
-    const double start = source->getStart(), period = source->getEnd() - start;
-    return std::make_shared<PeriodicProfile>(std::move(source), start, period);
-  };
-  input.alignment = wrap(track.alignment);
-  input.cross_level = wrap(track.cross_level);
-  return input;
 }
 
 // --plane lateral|3d: runs of the lateral plane (on ERRI B176's alignment and cross-level) or of

@@ -90,9 +90,9 @@ int runStudy(const std::vector<std::string>& words, std::ostream& out, bool repo
   std::vector<std::vector<RunTrace>> traces;
   if (report) {
     traces.assign(study.runs.size(), std::vector<RunTrace>(study.speeds_m_s.size()));
-    const std::vector<StudyQuantity> quantities =
-        findStudyQuantities(VehicleLayout(vehicle, false));
-    const std::vector<DamperChannels> dampers = findDamperChannels(vehicle);
+    const StudyResults shape = describeStudyResults(study, vehicle);
+    const std::vector<StudyQuantity> quantities = shape.quantities;
+    const std::vector<DamperChannels> dampers = shape.dampers;
     options.on_history = [&traces, quantities, dampers, settle = study.settle_s](
                              size_t run, size_t speed, const TimeHistory& history) {
       traces[run][speed] = extractRunTrace(history, quantities, dampers, settle);  // its own slot

@@ -64,14 +64,17 @@ ResultTable makeForcesTable(const StudyResults& results) {
   channel.calc = [mean](const CellContext& c) {
     if (c.item == mean) return text("");
     const DamperChannels& d = c.results.dampers[c.item];
+    if (c.run == 0 && d.passive.empty()) return ResultCell{};
     return text(c.run == 0 ? d.passive : d.controlled);
   };
   table.columns.push_back(channel);
   ResultColumn force;
   force.key = "rms_N";
   force.calc = [mean](const CellContext& c) {
-    return number(c.item == mean ? calcMeanDamperForce(c.getRun())
-                                 : c.getRun().damper_force_rms[c.item]);
+    if (c.item == mean) return number(calcMeanDamperForce(c.getRun()));
+    // A lateral damper has no passive counterpart recorded: "-" in the passive run.
+    if (c.run == 0 && c.results.dampers[c.item].passive.empty()) return ResultCell{};
+    return number(c.getRun().damper_force_rms[c.item]);
   };
   force.summary_key = "mean_force_N", force.summary_applies = isMean;
   force.summary_per_item = false;
@@ -148,6 +151,46 @@ ResultTable makeComfortTable(const StudyResults& results) {
         return wz ? number(*wz) : ResultCell{};
       },
       "sperling_wz");
+  if (results.study.plane == Plane::kVertical) return table;
+  // With the lateral plane: the lateral acceleration's, and the index with its lateral term.
+  table.title = "ride comfort, vertical and lateral";
+  const auto full = [comfortOf](const CellContext& c, auto value) {
+    const MeanComfort& m = comfortOf(c).mean_comfort_full;
+    return m.blocks > 0 ? value(m) : ResultCell{};
+  };
+  const auto optional = [](const std::optional<double>& v) {
+    return v ? number(*v) : ResultCell{};
+  };
+  add(
+      "wd_rms_m_s2", "Wd", "m/s^2", "%.4g", Shown::kCell,
+      [comfortOf, optional](const CellContext& c) { return optional(comfortOf(c).wd_rms_m_s2); },
+      "wd_rms_m_s2");
+  add(
+      "wd_variation_percent", "Wd variation", "%", "%.2f", Shown::kFileOnly,
+      [](const CellContext& c) {
+        return number(calcVariationPercent(*c.getPassive().comfort[c.item].wd_rms_m_s2,
+                                           *c.getRun().comfort[c.item].wd_rms_m_s2));
+      },
+      "wd_variation_percent");
+  add("a95_lateral_m_s2", "a95 lateral", "m/s^2", "%.4g", Shown::kFileOnly,
+      [full](const CellContext& c) {
+        return full(c, [](const MeanComfort& m) { return number(m.a95_lateral_m_s2); });
+      });
+  add(
+      "mean_comfort_index_yz", "N_MV(y,z)", "", "%.3f", Shown::kCell,
+      [full](const CellContext& c) {
+        return full(c, [](const MeanComfort& m) { return number(m.index); });
+      },
+      "mean_comfort_index_yz");
+  add("comfort_class_yz", "class(y,z)", "", "%.4g", Shown::kCell, [full](const CellContext& c) {
+    return full(c, [](const MeanComfort& m) { return text(m.comfort_class); });
+  });
+  add(
+      "sperling_wz_lateral", "Wz lateral", "", "%.3f", Shown::kCell,
+      [comfortOf, optional](const CellContext& c) {
+        return optional(comfortOf(c).sperling_wz_lateral);
+      },
+      "sperling_wz_lateral");
   return table;
 }
 

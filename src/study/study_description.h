@@ -10,7 +10,9 @@
 #include "analysis/sperling.h"
 #include "run/control_request.h"
 #include "run/engine.h"
+#include "run/plane.h"
 #include "run/simulation_options.h"
+#include "run/static_loads.h"
 #include "track/track_input.h"
 
 namespace railsim {
@@ -34,6 +36,12 @@ struct StudyDescription {
   std::string vehicle_path;
   int bending_modes = 0;  // 0: the model file's own number
   TrackRequest track;
+  // The planes of every run: vertical (the thesis's), or 3d (the coupled vehicle, with the lateral
+  // track beside [track]'s vertical profile). lateral_track: ERRI B176's alignment and
+  // cross-level ("ore-b176-low", "ore-b176-high") or "none", from [track]'s seed and band.
+  Plane plane = Plane::kVertical;
+  std::string lateral_track = "ore-b176-low";
+  WeightTerms weight = WeightTerms::kRoll;  // the 3-D runs' weight terms (static_loads.h)
   std::vector<double> speeds_m_s;
   EngineKind engine = EngineKind::kStateSpace;
   SimulationOptions simulation;  // duration, output interval, accuracy, substeps

@@ -111,7 +111,8 @@ StudyDescription loadStudy(const std::string& path) {
   const TableReader reader(path, root, "");
   reader.checkKeys({"title", "vehicle", "bending_modes", "engine", "speeds_km_h", "duration_s",
                     "settle_s", "output_interval_s", "accuracy", "substeps", "histories",
-                    "psd_segment", "sperling", "track", "run"});
+                    "psd_segment", "sperling", "track", "run", "plane", "lateral_track",
+                    "weight_terms"});
   StudyDescription study;
   study.path = path;
   study.title = reader.getString("title", std::filesystem::path(path).stem().string());
@@ -169,6 +170,32 @@ StudyDescription loadStudy(const std::string& path) {
   const toml::table* track = reader.getTable("track");
   if (!track) reader.fail(nullptr, "track", "missing (a [track] table)");
   study.track = readTrack(TableReader(path, *track, "track."), path);
+  if (reader.has("plane")) {
+    const std::string plane = reader.getString("plane", "");
+    if (plane != "vertical" && plane != "3d")
+      reader.fail(reader.find("plane"), "plane",
+                  "expected vertical or 3d (a study of the lateral plane alone is not there "
+                  "yet: railsim simulate --plane lateral), got \"" +
+                      plane + "\"");
+    study.plane = parsePlane(plane);
+  }
+  for (const char* key : {"lateral_track", "weight_terms"})
+    if (study.plane == Plane::kVertical && reader.has(key))
+      reader.fail(reader.find(key), key, "is for plane = \"3d\"");
+  study.lateral_track = reader.getString("lateral_track", study.lateral_track);
+  try {
+    if (study.lateral_track != "none") findLateralTrackSpectrum(study.lateral_track);
+  } catch (const std::invalid_argument& e) {
+    reader.fail(reader.find("lateral_track"), "lateral_track",
+                std::string(e.what()) + " (or none)");
+  }
+  if (reader.has("weight_terms")) {
+    try {
+      study.weight = parseWeightTerms(reader.getString("weight_terms", ""));
+    } catch (const std::invalid_argument& e) {
+      reader.fail(reader.find("weight_terms"), "weight_terms", e.what());
+    }
+  }
 
   study.runs.push_back({"Passive", std::nullopt, -1, 0});
   int entry = 0;

@@ -69,11 +69,33 @@ std::vector<StudyQuantity> findStudyQuantities(const VehicleLayout& layout) {
     q.channel = c.name;
     q.acceleration_channel = c.name + ".acc";
     q.factor = 1000.0;
-    q.unit = c.kind == Coordinate::Kind::kPitch ? "mrad" : "mm";
-    q.acceleration_unit = c.kind == Coordinate::Kind::kPitch ? "rad/s^2" : "m/s^2";
-    q.label = c.kind == Coordinate::Kind::kBounce  ? "z_A"
-              : c.kind == Coordinate::Kind::kPitch ? "theta_A"
-                                                   : "G_" + std::to_string(c.mode + 1);
+    const bool angle = c.kind == Coordinate::Kind::kPitch || c.kind == Coordinate::Kind::kRoll ||
+                       c.kind == Coordinate::Kind::kYaw;
+    q.unit = angle ? "mrad" : "mm";
+    q.acceleration_unit = angle ? "rad/s^2" : "m/s^2";
+    switch (c.kind) {
+      case Coordinate::Kind::kBounce:
+        q.label = "z_A";
+        break;
+      case Coordinate::Kind::kPitch:
+        q.label = "theta_A";
+        break;
+      case Coordinate::Kind::kBending:
+        q.label = "G_" + std::to_string(c.mode + 1);
+        break;
+      case Coordinate::Kind::kLateral:
+        q.label = "y_A";
+        break;
+      case Coordinate::Kind::kRoll:
+        q.label = "phi_A";
+        break;
+      case Coordinate::Kind::kYaw:
+        q.label = "psi_A";
+        break;
+      case Coordinate::Kind::kWheelsetBounce:
+      case Coordinate::Kind::kWheelsetRoll:
+        throw std::logic_error("a carbody coordinate of a wheelset's kind");
+    }
     quantities.push_back(q);
   }
   // Support points on the carbody, rear (smallest x) first.
@@ -107,11 +129,16 @@ std::vector<ComfortPoint> findComfortPoints(const VehicleLayout& layout) {
   std::vector<ComfortPoint> points;
   if (carbody < 0) return points;
   // The point dx ahead of a body's centre of mass: its bounce, pitch and each of its bending
-  // modes' shape there.
-  const auto makePoint = [&](const std::string& label, int body, double dx) {
-    ComfortPoint point{label, dx, {}};
-    for (const Coordinate& c : layout.getFreeCoordinates()) {
+  // modes' shape there; with the lateral plane, its lateral row at `offset` (dx, dy, dz).
+  const std::vector<Coordinate>& free = layout.getFreeCoordinates();
+  const auto makePoint = [&](const std::string& label, int body, const Vec3& offset) {
+    const double dx = offset[0];
+    ComfortPoint point{label, dx, {}, {}};
+    for (const Coordinate& c : free) {
       if (c.body != body) continue;
+      if (c.kind != Coordinate::Kind::kBounce && c.kind != Coordinate::Kind::kPitch &&
+          c.kind != Coordinate::Kind::kBending)
+        continue;
       double factor = 1.0;
       if (c.kind == Coordinate::Kind::kPitch) factor = dx;
       if (c.kind == Coordinate::Kind::kBending)
@@ -120,8 +147,23 @@ std::vector<ComfortPoint> findComfortPoints(const VehicleLayout& layout) {
             factor = calcFreeFreeModeShape(beam.modes[c.mode].gamma_L, 0.5 + dx / beam.length_m);
       point.terms.emplace_back(c.name + ".acc", factor);
     }
+    if (layout.getPlane() != Plane::kVertical) {
+      const std::vector<double>& row = layout.makePoint(body, offset).jacobian[1];
+      for (size_t k = 0; k < free.size(); ++k) {
+        const double factor = row[layout.getNumConstrained() + k];
+        if (factor != 0.0) point.lateral_terms.emplace_back(free[k].name + ".acc", factor);
+      }
+    }
     return point;
   };
+  // The supports' height (R, F and the centre are judged there; 0 without supports).
+  double support_height = 0.0;
+  int heights = 0;
+  for (const SupportPoint& p : layout.getSupportPoints()) {
+    const BodyPoint& end = layout.getEnd(p.element, p.upper);
+    if (end.body == carbody) support_height += end.offset_from_com_m[2], ++heights;
+  }
+  if (heights > 0) support_height /= heights;
   // The supports as the table labels them (R, F), with the centre between them.
   std::vector<ComfortPoint> supports;
   for (const StudyQuantity& q : findStudyQuantities(layout)) {
@@ -129,24 +171,33 @@ std::vector<ComfortPoint> findComfortPoints(const VehicleLayout& layout) {
     for (const SupportPoint& p : layout.getSupportPoints()) {
       const std::string name = vehicle.elements[p.element].name + (p.upper ? ".upper" : ".lower");
       if (name + ".acc" == q.acceleration_channel)
-        supports.push_back(
-            makePoint(q.label, carbody, layout.getEnd(p.element, p.upper).offset_from_com_m[0]));
+        supports.push_back(makePoint(
+            q.label, carbody,
+            {layout.getEnd(p.element, p.upper).offset_from_com_m[0], 0.0, support_height}));
     }
   }
   if (!supports.empty()) points.push_back(supports.front());
-  points.push_back(makePoint("centre", carbody, 0.0));
+  points.push_back(makePoint("centre", carbody, {0.0, 0.0, support_height}));
   for (size_t s = 1; s < supports.size(); ++s) points.push_back(supports[s]);
   // Then the model file's own, in its order.
   for (const ComfortPointSpec& spec : vehicle.comfort_points)
-    points.push_back(makePoint(spec.name, spec.point.body, spec.point.offset_from_com_m[0]));
+    points.push_back(makePoint(spec.name, spec.point.body, spec.point.offset_from_com_m));
   return points;
 }
 
-std::vector<DamperChannels> findDamperChannels(const VehicleDescription& vehicle) {
+std::vector<DamperChannels> findDamperChannels(const VehicleDescription& vehicle, Plane plane) {
   std::vector<DamperChannels> dampers;
-  for (const SemiActiveDamper& d : vehicle.semi_active_dampers)
-    dampers.push_back(
-        {d.name, d.name + ".u_F", vehicle.elements[d.element].name + ".damper_force"});
+  for (const SemiActiveDamper& d : vehicle.semi_active_dampers) {
+    switch (d.direction) {
+      case DamperDirection::kVertical:
+        dampers.push_back(
+            {d.name, d.name + ".u_F", vehicle.elements[d.element].name + ".damper_force"});
+        break;
+      case DamperDirection::kLateral:
+        if (plane != Plane::kVertical) dampers.push_back({d.name, d.name + ".u_F", ""});
+        break;
+    }
+  }
   return dampers;
 }
 
@@ -165,9 +216,11 @@ RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuant
   // A passive element without damping has no damper_force channel: its damper force is 0.
   for (const DamperChannels& d : dampers) {
     const std::string& channel = controlled ? d.controlled : d.passive;
-    summary.damper_force_rms.push_back(controlled || history.findChannel(channel) > 0
+    summary.damper_force_rms.push_back((controlled || history.findChannel(channel) > 0) &&
+                                               !channel.empty()
                                            ? calcFiniteRms(history, channel, first)
                                            : 0.0);
+    summary.damper_in_mean.push_back(!d.passive.empty());
   }
   const double rate = 1.0 / study.simulation.output_interval_s;
   WelchOptions welch;
@@ -178,12 +231,16 @@ RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuant
     summary.support_psd.push_back(
         calcWelchPsd(std::vector<double>(a.begin() + first, a.end()), rate, welch));
   }
-  for (const ComfortPoint& point : comfort_points) {
+  const auto sum = [&](const std::vector<std::pair<std::string, double>>& terms) {
     std::vector<double> a(time.size(), 0.0);
-    for (const auto& [channel, factor] : point.terms) {
+    for (const auto& [channel, factor] : terms) {
       const std::vector<double>& x = getColumn(history, channel);
       for (size_t k = 0; k < a.size(); ++k) a[k] += factor * x[k];
     }
+    return a;
+  };
+  for (const ComfortPoint& point : comfort_points) {
+    const std::vector<double> a = sum(point.terms);
     ComfortSummary comfort;
     const std::vector<double> wb = applyWeighting(a, rate, ComfortWeighting::kWb);
     comfort.wb_rms_m_s2 = calcRms(wb, first);
@@ -194,6 +251,17 @@ RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuant
     if (canCalcSperling(time.size() - first, rate))
       comfort.sperling_wz =
           calcSperlingIndex(std::vector<double>(a.begin() + first, a.end()), rate, study.sperling);
+    if (study.plane != Plane::kVertical) {
+      const std::vector<double> lateral = sum(point.lateral_terms);
+      const std::vector<double> wd = applyWeighting(lateral, rate, ComfortWeighting::kWd);
+      comfort.wd_rms_m_s2 = calcRms(wd, first);
+      if (countWholeBlocks(time, study.settle_s) > 0)
+        comfort.mean_comfort_full = calcMeanComfort(time, wd, wb, study.settle_s);
+      if (canCalcSperling(time.size() - first, rate))
+        comfort.sperling_wz_lateral =
+            calcSperlingIndex(std::vector<double>(lateral.begin() + first, lateral.end()), rate,
+                              study.sperling, SperlingDirection::kLateral);
+    }
     summary.comfort.push_back(comfort);
   }
   return summary;
@@ -233,10 +301,12 @@ double calcForceRatio(const StudyResults& results, size_t run) {
 }
 
 double calcMeanDamperForce(const RunSummary& summary) {
-  if (summary.damper_force_rms.empty()) return 0.0;
   double sum = 0.0;
-  for (double f : summary.damper_force_rms) sum += f;
-  return sum / summary.damper_force_rms.size();
+  int n = 0;
+  for (size_t d = 0; d < summary.damper_force_rms.size(); ++d)
+    if (d >= summary.damper_in_mean.size() || summary.damper_in_mean[d])
+      sum += summary.damper_force_rms[d], ++n;
+  return n > 0 ? sum / n : 0.0;
 }
 
 }  // namespace railsim

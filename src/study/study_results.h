@@ -33,23 +33,32 @@ int findCarbody(const VehicleDescription& vehicle);
 // first; with two supports they are labelled R and F as in the thesis.
 std::vector<StudyQuantity> findStudyQuantities(const VehicleLayout& layout);
 
-// Per semi-active damper of the vehicle: the channel of its force in a controlled run (u_F) and
-// that of the passive damper it replaces in the passive run (<element>.damper_force).
+// Per semi-active damper of a run in `plane` (a lateral one only with the lateral plane): the
+// channel of its force in a controlled run (u_F) and that of the passive damper it replaces in the
+// passive run (<element>.damper_force). A lateral damper has no passive channel (the element's
+// lateral damper force is not recorded): empty, and it is left out of the mean force and its
+// ratio (the thesis's, of the vertical dampers).
 struct DamperChannels {
   std::string name;
   std::string controlled, passive;
 };
-std::vector<DamperChannels> findDamperChannels(const VehicleDescription& vehicle);
+std::vector<DamperChannels> findDamperChannels(const VehicleDescription& vehicle,
+                                               Plane plane = Plane::kVertical);
 
 // A carbody point where ride comfort is judged (EN 12299 measures on the floor above the bogies
 // and at the centre): the rear support, the centre of mass, the front support, in that order. Its
 // vertical acceleration is a sum over the carbody's coordinate accelerations, z'' + dx theta'' +
 // sum_i Phi_i(x) G_i'' (the vertical model is linear in them), so that any point can be judged
 // from a run's history.
+// In a run with the lateral plane its lateral acceleration is likewise a sum, y'' + dx psi'' -
+// dz phi'' (the layout's small-angle Jacobian at the point): R, F and the centre at the height of
+// the carbody's secondary supports (the floor is not in the model: our choice), a model file's
+// point at its own offset.
 struct ComfortPoint {
   std::string label;  // "R", "centre", "F", or the support's channel name
   double dx_m = 0.0;  // from the carbody's centre of mass, forward
   std::vector<std::pair<std::string, double>> terms;  // coordinate acceleration channel, factor
+  std::vector<std::pair<std::string, double>> lateral_terms;  // empty without the lateral plane
 };
 std::vector<ComfortPoint> findComfortPoints(const VehicleLayout& layout);
 
@@ -58,15 +67,21 @@ std::vector<ComfortPoint> findComfortPoints(const VehicleLayout& layout);
 // Sperling's Wz (vertical, the study's method). mean_comfort.blocks is 0 when fewer than 5 s
 // follow the settling time (no index); sperling_wz is empty when the record after it does not
 // cover Sperling's band (canCalcSperling).
+// With the lateral plane also the lateral direction's: the Wd-weighted RMS, Sperling's lateral Wz
+// and EN 12299's index with its lateral term (mean_comfort_full; the longitudinal one left out).
 struct ComfortSummary {
   double wb_rms_m_s2 = 0.0, wk_rms_m_s2 = 0.0;
   MeanComfort mean_comfort;
   std::optional<double> sperling_wz;
+  std::optional<double> wd_rms_m_s2;  // none without the lateral plane
+  MeanComfort mean_comfort_full;      // blocks 0: none
+  std::optional<double> sperling_wz_lateral;
 };
 
 struct RunSummary {
   std::vector<double> displacement_rms, acceleration_rms;  // per quantity, in its unit
   std::vector<double> damper_force_rms;                    // per damper, N
+  std::vector<bool> damper_in_mean;  // per damper: has a passive counterpart (calcMeanDamperForce)
   std::vector<Spectrum> support_psd;                       // per support quantity, (m/s^2)^2/Hz
   std::vector<ComfortSummary> comfort;                     // per comfort point
   std::vector<std::string> notes;                          // what the run was
@@ -81,7 +96,7 @@ RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuant
                         const std::vector<ComfortPoint>& comfort_points, bool controlled,
                         const StudyDescription& study);
 
-// Mean over dampers of the RMS force.
+// Mean over the dampers with a passive counterpart (the vertical ones) of the RMS force.
 double calcMeanDamperForce(const RunSummary& summary);
 
 struct StudyResults {

@@ -45,11 +45,11 @@ std::vector<size_t> selectHistoryColumns(const TimeHistory& history, const Study
 
 StudyResults describeStudyResults(const StudyDescription& study,
                                   const VehicleDescription& vehicle) {
-  const VehicleLayout passive(vehicle, false);
+  const VehicleLayout passive(vehicle, false, study.plane, study.weight);
   StudyResults results;
   results.study = study;
   results.quantities = findStudyQuantities(passive);
-  results.dampers = findDamperChannels(vehicle);
+  results.dampers = findDamperChannels(vehicle, study.plane);
   results.comfort_points = findComfortPoints(passive);
   return results;
 }
@@ -58,9 +58,9 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
                       const std::vector<std::optional<ControlOptions>>& controls,
                       const StudyRunOptions& options) {
   const Clock::time_point start = Clock::now();
-  const VehicleLayout passive(vehicle, false);
+  const VehicleLayout passive(vehicle, false, study.plane, study.weight);
   const bool any_control = controls.size() > 1;
-  const VehicleLayout semi_active(vehicle, any_control);
+  const VehicleLayout semi_active(vehicle, any_control, study.plane, study.weight);
   StudyResults results = describeStudyResults(study, vehicle);
   const size_t n_runs = study.runs.size(), n_speeds = study.speeds_m_s.size();
   results.runs.assign(n_runs, std::vector<RunSummary>(n_speeds));
@@ -69,6 +69,12 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
   const TrackInput track = makeTrackInput(study.track, vehicle);
   const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
   for (double speed : study.speeds_m_s) checkTrackCovers(track, speed, study.simulation.duration_s);
+  // A 3-D study's lateral track, beside the vertical profile (its own streams of the seed).
+  LateralTrackInput lateral{"none", nullptr, nullptr};
+  if (study.plane != Plane::kVertical)
+    lateral = makeLateralTrackInput(study.lateral_track, makeProfileSynthesis(study.track), true);
+  const double front_start =
+      offsets.empty() ? 0.0 : *std::max_element(offsets.begin(), offsets.end());
 
   const int total = static_cast<int>(n_runs * n_speeds);
   std::vector<std::exception_ptr> errors(total);
@@ -89,12 +95,24 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
         const Clock::time_point begin = Clock::now();
         const std::unique_ptr<Engine> engine =
             makeEngine(study.engine, control ? semi_active : passive);
-        const ProfileExcitation excitation(track.profile, study.speeds_m_s[s], offsets,
-                                           track.front_start_m);
+        const double speed = study.speeds_m_s[s];
+        const ProfileExcitation vertical(track.profile, speed, offsets, track.front_start_m);
+        std::optional<ProfileExcitation> alignment, cross_level;
+        TrackExcitation excitation;
+        excitation.speed_m_s = speed;
+        excitation.vertical = &vertical;
+        if (lateral.alignment) {
+          excitation.alignment = &alignment.emplace(lateral.alignment, speed, offsets, front_start);
+          excitation.cross_level =
+              &cross_level.emplace(lateral.cross_level, speed, offsets, front_start);
+        }
         TimeHistory history = engine->simulate(excitation, study.simulation, control);
         history.notes = {"railsim study " + study.path, "run=" + run.label,
                          std::string("engine=") + getEngineName(study.engine),
-                         "speed_km_h=" + formatNumber(study.speeds_m_s[s] * 3.6)};
+                         "speed_km_h=" + formatNumber(speed * 3.6),
+                         std::string("plane=") + getPlaneName(study.plane)};
+        if (study.plane != Plane::kVertical)
+          history.notes.push_back("lateral_track=" + study.lateral_track);
         if (control)
           for (const std::string& line : describeControl(*control, vehicle))
             history.notes.push_back(line);

@@ -115,4 +115,21 @@ void checkTrackCovers(const TrackInput& track, double speed_m_s, double duration
                                 " s: shorten the run, lower the speed or give a longer profile");
 }
 
+LateralTrackInput makeLateralTrackInput(const std::string& name, ProfileSynthesis synthesis,
+                                        bool beside_vertical) {
+  LateralTrackInput input{name, nullptr, nullptr};
+  if (name == "none") return input;
+  const LateralTrackSpectrum& spectrum = findLateralTrackSpectrum(name);
+  if (beside_vertical) synthesis.seed += 2000006u;
+  const LateralTrack track = synthesizeLateralTrack(spectrum, synthesis);
+  const auto wrap = [](const TabulatedProfile& table) {
+    auto source = std::make_shared<TabulatedProfile>(table);
+    const double start = source->getStart(), period = source->getEnd() - start;
+    return std::make_shared<PeriodicProfile>(std::move(source), start, period);
+  };
+  input.alignment = wrap(track.alignment);
+  input.cross_level = wrap(track.cross_level);
+  return input;
+}
+
 }  // namespace railsim

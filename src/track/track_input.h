@@ -62,4 +62,17 @@ std::shared_ptr<const TrackProfile> makeNamedProfile(const TrackRequest& request
 // std::invalid_argument as above and ModelError for a bad measured file.
 TrackInput makeTrackInput(const TrackRequest& request, const VehicleDescription& vehicle);
 
+// The lateral track of a run: ERRI B176's alignment and cross-level (getLateralTrackSpectra), or
+// "none" (straight and level: both null). Synthesized once as a vertical random track is (the
+// synthesis's seed and band) and repeating with its period, the whole vehicle on it from the
+// start. beside_vertical: a 3-D run, whose lateral track takes the seed's third and fourth
+// streams so that it is independent of a random vertical profile drawn from the same seed.
+struct LateralTrackInput {
+  std::string name;
+  std::shared_ptr<const TrackProfile> alignment, cross_level;  // null for "none"
+};
+// Throws std::invalid_argument naming the known levels for an unknown name.
+LateralTrackInput makeLateralTrackInput(const std::string& name, ProfileSynthesis synthesis,
+                                        bool beside_vertical);
+
 }  // namespace railsim

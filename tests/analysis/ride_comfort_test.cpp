@@ -86,6 +86,30 @@ TEST(RideComfortTest, MeanComfortIsSixTimesThe95thPercentileOfTheBlocks) {
   EXPECT_THROW(calcMeanComfortVertical(time, weighted, 110.0), std::invalid_argument);
 }
 
+// The full index (EN 12299 standard method, longitudinal term left out): each direction's 95th
+// percentile on its own, then 6 sqrt(a_Y^2 + a_Z^2).
+TEST(RideComfortTest, MeanComfortWithTheLateralTermAddsTheSquares) {
+  const double fs = 100.0;
+  std::vector<double> time, lateral, vertical;
+  // 20 blocks of 5 s: vertical block RMS 0.01 k (k = 20 ... 1), lateral 0.02 k in reverse order.
+  for (int b = 0; b < 20; ++b)
+    for (int k = 0; k < 500; ++k) {
+      time.push_back(time.size() / fs);
+      vertical.push_back((k % 2 ? 1 : -1) * 0.01 * (20 - b));
+      lateral.push_back((k % 2 ? -1 : 1) * 0.02 * (b + 1));
+    }
+  const MeanComfort comfort = calcMeanComfort(time, lateral, vertical, 0.0);
+  EXPECT_EQ(comfort.blocks, 20);
+  EXPECT_NEAR(comfort.a95_m_s2, 0.1905, 1e-12);
+  EXPECT_NEAR(comfort.a95_lateral_m_s2, 0.381, 1e-12);
+  EXPECT_NEAR(comfort.index, 6 * std::sqrt(0.1905 * 0.1905 + 0.381 * 0.381), 1e-12);
+  EXPECT_EQ(comfort.comfort_class, "medium");  // 2.556
+  // No lateral motion: the vertical part alone.
+  const std::vector<double> still(time.size(), 0.0);
+  EXPECT_NEAR(calcMeanComfort(time, still, vertical, 0.0).index,
+              calcMeanComfortVertical(time, vertical, 0.0).index, 1e-15);
+}
+
 TEST(RideComfortTest, ComfortClassesOfEn12299) {
   EXPECT_EQ(getComfortClass(0.99), "very comfortable");
   EXPECT_EQ(getComfortClass(1.0), "comfortable");

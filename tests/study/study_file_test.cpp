@@ -145,6 +145,12 @@ TEST_F(StudyFileTest, EachBadFileNamesItsLineAndKey) {
       {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\nacceleration_filter_Hz = 600\n",
        ":8: run.acceleration_filter_Hz: expected a cut-off below half the sample rate (500 Hz), "
        "got 600"},
+      {head() + "plane = \"lateral\"\n" + track_,
+       ":4: plane: expected vertical or 3d (a study of the lateral plane alone is not there yet"},
+      {head() + "lateral_track = \"ore-b176-low\"\n" + track_,
+       ":4: lateral_track: is for plane = \"3d\""},
+      {head() + "plane = \"3d\"\nlateral_track = \"rough\"\n" + track_, ":5: lateral_track: "},
+      {head() + "plane = \"3d\"\nweight_terms = \"some\"\n" + track_, ":5: weight_terms: "},
       {head() + track_ + "[[run]]\ncontroller = \"skyhook\"\ntime_constant_s = 1e-6\n",
        ":8: run.time_constant_s: expected a number in [0.0001, 100]"},
   };
