@@ -148,7 +148,8 @@ std::vector<ComfortPoint> findComfortPoints(const VehicleLayout& layout) {
       point.terms.emplace_back(c.name + ".acc", factor);
     }
     if (layout.getPlane() != Plane::kVertical) {
-      const std::vector<double>& row = layout.makePoint(body, offset).jacobian[1];
+      const BodyPoint at = layout.makePoint(body, offset);
+      const std::vector<double>& row = at.jacobian[1];
       for (size_t k = 0; k < free.size(); ++k) {
         const double factor = row[layout.getNumConstrained() + k];
         if (factor != 0.0) point.lateral_terms.emplace_back(free[k].name + ".acc", factor);
