@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 namespace railsim {
 namespace {
@@ -16,11 +17,26 @@ double wrapDegrees(double degrees) {
 std::string nameMode(const Mode& mode, const std::vector<Coordinate>& free,
                      const VehicleDescription& vehicle, const std::set<int>& bogies) {
   const Coordinate& c = free[mode.dominant];
-  if (c.kind == Coordinate::Kind::kBending) return "bending " + std::to_string(c.mode + 1);
   const bool is_bogie = bogies.count(c.body) > 0;
   const std::string& body_name = vehicle.bodies[c.body].name;
-  if (c.kind == Coordinate::Kind::kPitch)
-    return is_bogie ? "bogie pitch (" + body_name + ")" : body_name + " pitch";
+  switch (c.kind) {
+    case Coordinate::Kind::kBending:
+      return "bending " + std::to_string(c.mode + 1);
+    case Coordinate::Kind::kPitch:
+      return is_bogie ? "bogie pitch (" + body_name + ")" : body_name + " pitch";
+    // The lateral plane's: the dominant body and its motion (a wheelset's yaw is its hunting).
+    case Coordinate::Kind::kLateral:
+      return body_name + " lateral";
+    case Coordinate::Kind::kRoll:
+      return body_name + " roll";
+    case Coordinate::Kind::kYaw:
+      return body_name + " yaw";
+    case Coordinate::Kind::kBounce:
+      break;
+    case Coordinate::Kind::kWheelsetBounce:
+    case Coordinate::Kind::kWheelsetRoll:
+      throw std::logic_error("a mode dominated by a constrained coordinate");
+  }
   if (!is_bogie) return body_name + " bounce";
   // Bogie bounce: in phase when every bogie's bounce moves within 90 degrees of the dominant one.
   if (bogies.size() < 2) return "bogie bounce";
@@ -89,21 +105,22 @@ std::vector<int> localizeRepeatedModes(const Eigen::MatrixXd& a, const Eigen::Ve
   return cluster_of;
 }
 
-}  // namespace
-
-std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle,
-                            const Eigen::MatrixXd& a) {
-  const int n_f = model.getNumFree();
-  const int n_y = model.getNumAirSpringStates();
-  const std::vector<Coordinate>& free = model.getFreeCoordinates();
-  const Eigen::VectorXd inertia = model.getMassMatrix().diagonal().tail(n_f);
+// The modes of `a` over v = {x_F'; x_F; y}: `free` the coordinates of x_F, `inertia` their
+// diagonal mass, n_y internal states.
+std::vector<Mode> calcModesOf(const std::vector<Coordinate>& free, const Eigen::VectorXd& inertia,
+                              int n_y, const VehicleDescription& vehicle,
+                              const Eigen::MatrixXd& a) {
+  const int n_f = static_cast<int>(free.size());
+  const int displacement_offset = n_f, internal_offset = 2 * n_f;
+  if (a.rows() != 2 * n_f + n_y || a.cols() != a.rows())
+    throw std::invalid_argument("calcModes: a state matrix of the wrong size");
   const std::set<int> bogies = vehicle.findBogies();
 
   Eigen::EigenSolver<Eigen::MatrixXd> solver(a);
   const Eigen::VectorXcd values = solver.eigenvalues();
   Eigen::MatrixXcd vectors = solver.eigenvectors();
   const std::vector<int> cluster_of =
-      localizeRepeatedModes(a, values, vectors, model.displacementOffset(), inertia.cwiseSqrt());
+      localizeRepeatedModes(a, values, vectors, displacement_offset, inertia.cwiseSqrt());
   const double scale = values.cwiseAbs().maxCoeff();
 
   std::vector<Mode> modes;
@@ -119,8 +136,8 @@ std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescripti
     mode.damping_ratio = -re / std::abs(values(j));
     mode.damping_ratio_thesis = mode.oscillatory ? -re / im : 0.0;
 
-    Eigen::VectorXcd x = vectors.col(j).segment(model.displacementOffset(), n_f);
-    const Eigen::VectorXcd y = vectors.col(j).segment(model.airSpringOffset(), n_y);
+    Eigen::VectorXcd x = vectors.col(j).segment(displacement_offset, n_f);
+    const Eigen::VectorXcd y = vectors.col(j).segment(internal_offset, n_y);
     const double norm = x.norm();
     if (norm > 0.0) x /= norm;
     Eigen::Index dominant = 0;
@@ -152,8 +169,27 @@ std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescripti
   return sorted;
 }
 
+}  // namespace
+
+std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle,
+                            const Eigen::MatrixXd& a) {
+  if (model.displacementOffset() != model.getNumFree() ||
+      model.airSpringOffset() != 2 * model.getNumFree())
+    throw std::logic_error("calcModes: the state-space model's order is not {x_F'; x_F; y}");
+  return calcModesOf(model.getFreeCoordinates(),
+                     model.getMassMatrix().diagonal().tail(model.getNumFree()),
+                     model.getNumAirSpringStates(), vehicle, a);
+}
+
 std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle) {
   return calcModes(model, vehicle, model.getA());
+}
+
+std::vector<Mode> calcModes(const LinearModel& model, const Eigen::MatrixXd& a) {
+  const VehicleLayout& layout = model.getLayout();
+  return calcModesOf(layout.getFreeCoordinates(),
+                     model.getMassMatrix().diagonal().tail(model.getNumFree()),
+                     model.getNumInternalStates(), layout.getVehicle(), a);
 }
 
 }  // namespace railsim

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/vehicle_description.h"
+#include "statespace/linear_model.h"
 #include "statespace/state_space_model.h"
 
 namespace railsim {
@@ -39,5 +40,10 @@ std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescripti
 
 // Same, for the model's own A.
 std::vector<Mode> calcModes(const StateSpaceModel& model, const VehicleDescription& vehicle);
+
+// The modes of any plane's linear model (lateral, 3d): `a` over v = {x_F'; x_F; y} in the model's
+// order (LinearModel::calcA(V) or an engine's calcStateMatrix(V)). A lateral mode is named by its
+// dominant body and motion ("carbody lateral", "wheelset_11 yaw").
+std::vector<Mode> calcModes(const LinearModel& model, const Eigen::MatrixXd& a);
 
 }  // namespace railsim

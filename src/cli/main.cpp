@@ -17,7 +17,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: railsim COMMAND ...\n"
-    "  railsim modes MODEL [--engine statespace|simbody] [--modes N] [--csv FILE] [--mat FILE]\n"
+    "  railsim modes MODEL [--plane vertical|lateral|3d] [--speed KMH] [--weight-terms W]\n"
+    "      [--engine statespace|simbody] [--modes N] [--csv FILE] [--mat FILE]\n"
     "      natural frequencies, damping ratios and mode shapes of the state-space model or of\n"
     "      the numerically linearized Simbody model; --modes N overrides the number of carbody\n"
     "      bending modes (1-10); --csv FILE also writes the table as CSV, --mat FILE as a\n"

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "io/mat_file.h"
 #include "support/cli_runner.h"
@@ -320,6 +322,57 @@ TEST_F(CliStabilityTest, BadInputIsOneLineAndWritesNothing) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << "\n" << r.err;
     EXPECT_FALSE(fs::exists(csv)) << c.arguments;
   }
+}
+
+// railsim modes --plane 3d: the symmetric coach's 3-D modes hold its vertical modes (the planes
+// decouple) and its lateral ones at that speed; both engines give the same eigenvalues; a
+// vertical-only option is refused.
+TEST_F(CliStabilityTest, ModesOfEveryPlane) {
+  const std::string coach = test::sourcePath("models/config1_3d.urdf");
+  const fs::path vertical = dir_ / "vertical.csv", three = dir_ / "three.csv",
+                 simbody = dir_ / "simbody.csv", lateral = dir_ / "lateral.csv";
+  ASSERT_EQ(run("modes " + coach + " --csv " + vertical.string()).status, 0);
+  const test::RunResult r =
+      run("modes " + coach + " --plane 3d --speed 200 --csv " + three.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("3d (vertical and lateral planes coupled), state-space model, at 200 km/h"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("carbody roll"), std::string::npos) << r.out;
+  ASSERT_EQ(
+      run("modes " + coach + " --plane 3d --speed 200 --engine simbody --csv " + simbody.string())
+          .status,
+      0);
+  ASSERT_EQ(run("modes " + coach + " --plane lateral --speed 200 --csv " + lateral.string()).status,
+            0);
+  const auto eigenvalues = [](const fs::path& path) {
+    const MatTable t = parseCsvTable(test::readText(path.string()), path.string());
+    std::vector<std::complex<double>> values;
+    for (size_t k = 0; k < t.columns[2].values.size(); ++k)
+      values.emplace_back(t.columns[2].values[k], t.columns[3].values[k]);
+    return values;
+  };
+  const auto contains = [](const std::vector<std::complex<double>>& in, std::complex<double> v,
+                           double tolerance) {
+    for (const std::complex<double>& w : in)
+      if (std::abs(w - v) <= tolerance * std::abs(v)) return true;
+    return false;
+  };
+  const auto v = eigenvalues(vertical), t = eigenvalues(three), b = eigenvalues(simbody),
+             l = eigenvalues(lateral);
+  EXPECT_EQ(t.size(), v.size() + l.size());
+  for (const auto& value : v) EXPECT_TRUE(contains(t, value, 1e-9)) << value;
+  for (const auto& value : l) EXPECT_TRUE(contains(t, value, 1e-9)) << value;
+  ASSERT_EQ(b.size(), t.size());
+  for (const auto& value : t) EXPECT_TRUE(contains(b, value, 1e-6)) << value;
+  // Bad input: one line each.
+  const test::RunResult speed = run("modes " + coach + " --speed 200");
+  EXPECT_EQ(speed.status, 2);
+  EXPECT_NE(speed.err.find("--speed: an option of --plane lateral and 3d"), std::string::npos)
+      << speed.err;
+  const test::RunResult plane = run("modes " + coach + " --plane sideways");
+  EXPECT_EQ(plane.status, 2);
+  EXPECT_NE(plane.err.find("--plane: "), std::string::npos) << plane.err;
 }
 
 }  // namespace
