@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "analysis/modal_analysis.h"
+#include "analysis/stability.h"
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/process_group.h"
@@ -27,6 +28,7 @@
 #include "model/model_loader.h"
 #include "model/number_text.h"
 #include "report/figure_renderer.h"
+#include "statespace/linear_model.h"
 #include "statespace/state_space_model.h"
 #include "study/design_parameters.h"
 #include "study/study_runner.h"
@@ -45,6 +47,27 @@ double findModeFrequency(const std::vector<Mode>& modes, const std::string& name
   return 0.0;
 }
 
+// The linear critical speed of `vehicle` (passive, in the study's lateral plane or 3d), scanned
+// from 10 to 600 km/h in 10 km/h steps and bisected to 0.1 km/h; none without lateral data or
+// without a crossing in the scan.
+void calcDesignCriticalSpeed(const VehicleDescription& vehicle, const StudyDescription& study,
+                             DesignOutcome& design) {
+  bool lateral = false;
+  for (const Body& b : vehicle.bodies) lateral = lateral || b.contact.present;
+  if (!lateral) return;
+  const VehicleLayout layout(vehicle, false,
+                             study.plane == Plane::kVertical ? Plane::kLateral : study.plane,
+                             study.weight);
+  const LinearModel model(layout);
+  const StateMatrixAtSpeed calc_a = [&](double v) { return model.calcA(v); };
+  std::vector<LocusPoint> locus;
+  for (int v = 10; v <= 600; v += 10) locus.push_back(calcLocusPoint(calc_a, v / 3.6));
+  const CriticalSpeed critical = findCriticalSpeed(calc_a, locus, 0.1 / 3.6);
+  if (!critical.found) return;
+  design.critical_speed_km_h = critical.speed_m_s * 3.6;
+  design.hunting_Hz = critical.frequency_Hz;
+}
+
 DesignOutcome runDesign(const SweepDescription& sweep, const VehicleDescription& base, size_t d,
                         const std::vector<std::optional<ControlOptions>>& controls,
                         const StudyRunOptions& options) {
@@ -56,6 +79,7 @@ DesignOutcome runDesign(const SweepDescription& sweep, const VehicleDescription&
   const std::vector<Mode> modes = calcModes(StateSpaceModel(vehicle), vehicle);
   design.bogie_bounce_Hz = findModeFrequency(modes, "in-phase bogie bounce");
   design.bending_1_Hz = findModeFrequency(modes, "bending 1");
+  calcDesignCriticalSpeed(vehicle, sweep.study, design);
   StudyResults results;
   try {
     results = runStudy(sweep.study, vehicle, controls, options);
@@ -192,14 +216,21 @@ void printSummary(std::ostream& out, const SweepDescription& sweep, const Benefi
                   const std::vector<DesignOutcome>& designs) {
   out << std::setw(8) << "design";
   for (const SweepParameter& p : sweep.parameters) out << std::setw(22) << p.name;
-  out << std::setw(12) << "f_zB [Hz]" << std::setw(12) << "f_G1 [Hz]"
-      << "  run: support acc. variation [%], mean over the speeds\n";
+  bool lateral = false;
+  for (const DesignOutcome& d : designs) lateral = lateral || d.critical_speed_km_h;
+  out << std::setw(12) << "f_zB [Hz]" << std::setw(12) << "f_G1 [Hz]";
+  if (lateral) out << std::setw(14) << "V_crit [km/h]";
+  out << "  run: support acc. variation [%], mean over the speeds\n";
   for (size_t d = 0; d < designs.size(); ++d) {
     out << std::setw(8) << d;
     for (double v : designs[d].values) out << std::setw(22) << formatNumber(v, "%.6g");
     const auto frequency = [](double f) { return f > 0 ? formatNumber(f, "%.3f") : "-"; };
     out << std::setw(12) << frequency(designs[d].bogie_bounce_Hz) << std::setw(12)
         << frequency(designs[d].bending_1_Hz);
+    if (lateral)
+      out << std::setw(14)
+          << (designs[d].critical_speed_km_h ? formatNumber(*designs[d].critical_speed_km_h, "%.1f")
+                                             : "-");
     for (size_t run = 1; run < designs[d].runs.size(); ++run)
       out << "  " << designs[d].runs[run].label << ": "
           << formatResultCell({getBenefit(designs[d].runs[run], cells.support), std::nullopt},

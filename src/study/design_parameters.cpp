@@ -112,15 +112,71 @@ void applyBogieSpacing(VehicleDescription& v, double value) {
   }
 }
 
+// The lateral design parameters: a stage's lateral or longitudinal stiffness or damping (the
+// pair's totals), the yaw dampers' damping, every wheelset's conicity.
+struct LateralParameter {
+  const char* name;
+  int stage;  // 1 primary, 2 secondary, 0 the yaw dampers, -1 the wheelsets
+  double SuspensionElement::*field;
+};
+constexpr LateralParameter kLateralParameters[] = {
+    {"primary_lateral_stiffness", 1, &SuspensionElement::lateral_stiffness_N_per_m},
+    {"primary_longitudinal_stiffness", 1, &SuspensionElement::longitudinal_stiffness_N_per_m},
+    {"secondary_lateral_stiffness", 2, &SuspensionElement::lateral_stiffness_N_per_m},
+    {"secondary_lateral_damping", 2, &SuspensionElement::lateral_damping_N_s_per_m},
+    {"yaw_damping", 0, &SuspensionElement::longitudinal_damping_N_s_per_m},
+    {"conicity", -1, nullptr},
+};
+
+// Elements for the lateral model alone (no vertical stiffness) between two free bodies with a
+// longitudinal damping: the yaw dampers.
+std::vector<SuspensionElement*> findYawDampers(VehicleDescription& v) {
+  std::vector<SuspensionElement*> elements;
+  for (SuspensionElement& e : v.elements)
+    if (!(e.stiffness_N_per_m > 0.0) && e.longitudinal_damping_N_s_per_m > 0.0 &&
+        !isWheelset(v, e.upper.body) && !isWheelset(v, e.lower.body))
+      elements.push_back(&e);
+  return elements;
+}
+
+void applyLateralParameter(VehicleDescription& v, const LateralParameter& p, double value) {
+  const std::string name = p.name;
+  if (p.stage < 0) {
+    requireRange(name, value, 0.0, 1.0, true, "(equivalent conicity)");
+    int wheelsets = 0;
+    for (Body& b : v.bodies)
+      if (b.role == BodyRole::kWheelset && b.contact.present)
+        b.contact.conicity = value, ++wheelsets;
+    if (wheelsets == 0) fail(name, "the vehicle has no wheelset with lateral data");
+    return;
+  }
+  const bool stiffness = name.find("stiffness") != std::string::npos;
+  requireRange(name, value, 0.0, kMaxValue, stiffness, stiffness ? "N/m" : "N s/m");
+  const std::vector<SuspensionElement*> elements =
+      p.stage == 0 ? findYawDampers(v) : findStage(v, p.stage == 1);
+  if (elements.empty())
+    fail(name, p.stage == 0 ? "the vehicle has no yaw damper (an element with a longitudinal "
+                              "damping and no vertical stiffness between two free bodies)"
+                            : "the vehicle has no element of that stage");
+  bool lateral = false;
+  for (const SuspensionElement* e : elements)
+    lateral = lateral || e->lateral_stiffness_N_per_m > 0.0 || e->half_spacing_m > 0.0;
+  if (!lateral) fail(name, "the vehicle's elements of that stage have no lateral data");
+  for (SuspensionElement* e : elements) e->*p.field = value;
+}
+
 }  // namespace
 
 std::string listDesignParameters() {
   return "primary_stiffness, primary_damping, secondary_stiffness, secondary_damping, bogie_mass, "
          "bogie_pitch_inertia, carbody_mass, bogie_spacing, bending_frequency_<i>, "
-         "bending_damping_<i>";
+         "bending_damping_<i>, primary_lateral_stiffness, primary_longitudinal_stiffness, "
+         "secondary_lateral_stiffness, secondary_lateral_damping, yaw_damping, conicity";
 }
 
 bool isDesignParameter(const std::string& name) {
+  for (const LateralParameter& p : kLateralParameters)
+    if (name == p.name) return true;
   static const char* kNames[] = {"primary_stiffness", "primary_damping", "secondary_stiffness",
                                  "secondary_damping", "bogie_mass",      "bogie_pitch_inertia",
                                  "carbody_mass",      "bogie_spacing"};
@@ -160,6 +216,8 @@ void applyDesignParameter(VehicleDescription& v, const std::string& name, double
     return;
   }
   if (name == "bogie_spacing") return applyBogieSpacing(v, value);
+  for (const LateralParameter& p : kLateralParameters)
+    if (name == p.name) return applyLateralParameter(v, p, value);
   const int carbody = findCarbody(v);
   if (carbody < 0) fail(name, "the vehicle has no carbody");
   FlexibleBody* beam = nullptr;

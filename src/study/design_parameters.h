@@ -16,6 +16,14 @@
 //     moves by half the change, away from (or towards) their midpoint, with its wheelsets and
 //     the carbody's ends of the elements joining it to the frame (its secondary supports); the
 //     carbody, a flexible carbody's beam and the model file's comfort points stay where they are.
+// And the lateral model's (a vehicle with lateral data, models/README.md):
+//   primary_lateral_stiffness, primary_longitudinal_stiffness [N/m]: the primary stage's lateral
+//     and longitudinal stiffness (the pair's totals; the longitudinal one over half_spacing is the
+//     wheelset's yaw stiffness);
+//   secondary_lateral_stiffness [N/m], secondary_lateral_damping [N s/m]: the secondary stage's;
+//   yaw_damping [N s/m]: the yaw dampers' (elements with a longitudinal damping and no vertical
+//     stiffness between two free bodies);
+//   conicity [-], in (0, 1]: every wheelset's equivalent conicity.
 #pragma once
 
 #include <string>

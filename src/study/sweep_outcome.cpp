@@ -71,6 +71,7 @@ std::string serializeDesign(size_t d, const DesignOutcome& design) {
   out << "design " << d << '\n';
   writeNumbers(out, std::vector<std::optional<double>>(design.values.begin(), design.values.end()));
   writeNumbers(out, {design.bogie_bounce_Hz, design.bending_1_Hz});
+  writeNumbers(out, {design.critical_speed_km_h, design.hunting_Hz});
   out << design.runs.size() << '\n';
   for (const SweepRunOutcome& r : design.runs) {
     out << r.label.size() << ' ' << r.label << '\n';
@@ -91,6 +92,9 @@ void deserializeDesigns(const std::string& text, std::vector<DesignOutcome>& des
     const std::vector<double> f = readPresent(in);
     if (f.size() != 2) throw std::logic_error("sweep: a rank's results are malformed");
     design.bogie_bounce_Hz = f[0], design.bending_1_Hz = f[1];
+    const std::vector<std::optional<double>> critical = readNumbers(in);
+    if (critical.size() != 2) throw std::logic_error("sweep: a rank's results are malformed");
+    design.critical_speed_km_h = critical[0], design.hunting_Hz = critical[1];
     size_t runs = 0;
     if (!(in >> runs) || runs > 100000)
       throw std::logic_error("sweep: a rank's results are malformed");
@@ -114,7 +118,8 @@ std::string formatSweepCsv(const SweepDescription& sweep, const std::vector<Resu
   std::ostringstream csv;
   csv << "design";
   for (const SweepParameter& p : sweep.parameters) csv << "," << p.name;
-  csv << ",f_bogie_bounce_Hz,f_bending_1_Hz,bogie_bounce_to_bending_1,run";
+  csv << ",f_bogie_bounce_Hz,f_bending_1_Hz,bogie_bounce_to_bending_1,critical_speed_km_h,"
+         "hunting_Hz,run";
   for (const SummaryCell& cell : cells) csv << "," << cell.key;
   csv << "\n";
   const auto cell = [](double v) { return formatNumber(v); };
@@ -130,7 +135,8 @@ std::string formatSweepCsv(const SweepDescription& sweep, const std::vector<Resu
           << (design.bending_1_Hz > 0 && design.bogie_bounce_Hz > 0
                   ? cell(design.bogie_bounce_Hz / design.bending_1_Hz)
                   : "-")
-          << "," << r.label;
+          << "," << (design.critical_speed_km_h ? cell(*design.critical_speed_km_h) : "-") << ","
+          << (design.hunting_Hz ? cell(*design.hunting_Hz) : "-") << "," << r.label;
       for (size_t k = 0; k < cells.size(); ++k)
         csv << "," << (k < r.summary.size() && r.summary[k] ? cell(*r.summary[k]) : "-");
       csv << "\n";

@@ -22,6 +22,9 @@ struct SweepRunOutcome {
 struct DesignOutcome {
   std::vector<double> values;                        // per sweep parameter
   double bogie_bounce_Hz = 0.0, bending_1_Hz = 0.0;  // 0: the vehicle has no such mode
+  // The passive design's linear critical speed and hunting frequency (a vehicle with lateral
+  // data); none: no lateral data, or stable over the whole scan, or unstable from its start.
+  std::optional<double> critical_speed_km_h, hunting_Hz;
   std::vector<SweepRunOutcome> runs;
 };
 
@@ -36,7 +39,8 @@ std::string serializeDesign(size_t d, const DesignOutcome& design);
 void deserializeDesigns(const std::string& text, std::vector<DesignOutcome>& designs);
 
 // sweep.csv: one row per design and run: the parameters, the two frequencies and their ratio,
-// the run and its summary cells ("-" where a design has none).
+// the critical speed and hunting frequency, the run and its summary cells ("-" where a design has
+// none).
 std::string formatSweepCsv(const SweepDescription& sweep, const std::vector<ResultTable>& tables,
                            const std::vector<DesignOutcome>& designs);
 

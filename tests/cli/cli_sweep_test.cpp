@@ -17,6 +17,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+const MatColumn& findColumn(const MatTable& table, const std::string& name) {
+  for (const MatColumn& c : table.columns)
+    if (c.name == name) return c;
+  throw std::runtime_error("no column " + name);
+}
+
 class CliSweepTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -51,9 +57,7 @@ TEST_F(CliSweepTest, OneRowPerDesignAndRunWithItsFrequencies) {
   const std::string csv_path = (out / "sweep.csv").string();
   const MatTable table = parseCsvTable(test::readText(csv_path), csv_path);
   const auto column = [&](const std::string& name) -> const MatColumn& {
-    for (const MatColumn& c : table.columns)
-      if (c.name == name) return c;
-    throw std::runtime_error("no column " + name);
+    return findColumn(table, name);
   };
   ASSERT_EQ(column("design").values, (std::vector<double>{0, 0, 1, 1}));
   EXPECT_EQ(column("run").text,
@@ -104,6 +108,44 @@ TEST_F(CliSweepTest, TwoParametersGiveAGridAndItsHeatMaps) {
   const test::RunResult again = run("sweep " + repeated + " --out " + (dir_ / "rep").string());
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_FALSE(fs::exists(dir_ / "rep" / "sweep_heat.png"));
+}
+
+// A 3-D base study and a lateral design parameter: each design's linear critical speed, the
+// shipped conicity's the one `railsim stability --plane 3d` prints (269.4 km/h, docs), a higher
+// conicity's lower; the lateral columns of the study's summary are in sweep.csv.
+TEST_F(CliSweepTest, LateralParametersAndTheCriticalSpeedPerDesign) {
+  std::ofstream(dir_ / "base.toml")
+      << "vehicle = \"" << test::sourcePath("models/config1_3d.urdf")
+      << "\"\nplane = \"3d\"\nspeeds_km_h = [160]\nduration_s = 4\nsettle_s = 1\n"
+         "psd_segment = 512\n[track]\nspectrum = \"ore-b176-low\"\n[[run]]\nlabel = \"SkyHook\"\n"
+         "controller = \"skyhook\"\n";
+  const std::string sweep =
+      writeSweep("lateral.toml", "[[parameter]]\nname = \"conicity\"\nvalues = [0.15, 0.3]\n");
+  const fs::path out = dir_ / "lateral";
+  const test::RunResult r = run("sweep " + sweep + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv_path = (out / "sweep.csv").string();
+  const MatTable table = parseCsvTable(test::readText(csv_path), csv_path);
+  const auto column = [&](const std::string& name) -> const MatColumn& {
+    return findColumn(table, name);
+  };
+  const std::vector<double>& critical = column("critical_speed_km_h").values;
+  ASSERT_EQ(critical.size(), 4u);
+  EXPECT_NEAR(critical[0], 269.4, 0.11);
+  EXPECT_LT(critical[2], critical[0] - 20.0);
+  EXPECT_GT(column("hunting_Hz").values[0], 0.5);
+  EXPECT_EQ(column("wd_variation_percent_centre").values[0], 0.0);  // the passive row
+  EXPECT_NE(column("wd_variation_percent_centre").values[1], 0.0);
+  // A lateral parameter on a vehicle without lateral data: one line with the sweep file's line.
+  std::ofstream(dir_ / "base.toml")
+      << "vehicle = \"" << test::sourcePath("models/config1.urdf")
+      << "\"\nspeeds_km_h = [100]\nduration_s = 4\nsettle_s = 1\n[track]\n"
+         "spectrum = \"ore-b176-low\"\n";
+  const test::RunResult bad = run("sweep " + sweep + " --out " + (dir_ / "bad").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find(":2: parameter conicity: the vehicle has no wheelset with lateral data"),
+            std::string::npos)
+      << bad.err;
 }
 
 TEST_F(CliSweepTest, BadValuesAreOneLineWithTheSweepFilesLineAndNothingWritten) {

@@ -80,6 +80,65 @@ TEST(DesignParametersTest, LateralOnlyElementsAreInNoStage) {
   EXPECT_EQ(v.elements[v.elements.size() - 2].stiffness_N_per_m, 9e5);
 }
 
+// The lateral parameters set the lateral model's values of their stage, the yaw dampers and
+// every wheelset; a vehicle without them is refused.
+TEST(DesignParametersTest, LateralParametersSetTheLateralModel) {
+  VehicleDescription v = loadVehicle(test::sourcePath("models/manchester_benchmark_1.urdf"));
+  SuspensionElement yaw_damper = v.elements.back();  // a secondary: between two free bodies
+  yaw_damper.name = "yaw_damper";
+  yaw_damper.stiffness_N_per_m = 0.0, yaw_damper.damping_N_s_per_m = 0.0;
+  yaw_damper.lateral_stiffness_N_per_m = 0.0, yaw_damper.half_spacing_m = 1.2;
+  yaw_damper.longitudinal_damping_N_s_per_m = 2e5;
+  v.elements.push_back(yaw_damper);
+  applyDesignParameter(v, "primary_lateral_stiffness", 7e6);
+  applyDesignParameter(v, "primary_longitudinal_stiffness", 8e6);
+  applyDesignParameter(v, "secondary_lateral_damping", 3e4);
+  applyDesignParameter(v, "yaw_damping", 5e5);
+  applyDesignParameter(v, "conicity", 0.25);
+  int primaries = 0, secondaries = 0, wheelsets = 0;
+  for (const SuspensionElement& e : v.elements) {
+    const bool primary = v.bodies[e.lower.body].role == BodyRole::kWheelset ||
+                         v.bodies[e.upper.body].role == BodyRole::kWheelset;
+    if (e.name == "yaw_damper") {
+      EXPECT_EQ(e.longitudinal_damping_N_s_per_m, 5e5);
+      EXPECT_EQ(e.lateral_damping_N_s_per_m, yaw_damper.lateral_damping_N_s_per_m);
+    } else if (primary) {
+      EXPECT_EQ(e.lateral_stiffness_N_per_m, 7e6) << e.name;
+      EXPECT_EQ(e.longitudinal_stiffness_N_per_m, 8e6) << e.name;
+      ++primaries;
+    } else {
+      EXPECT_EQ(e.lateral_damping_N_s_per_m, 3e4) << e.name;
+      EXPECT_NE(e.longitudinal_damping_N_s_per_m, 5e5) << e.name;
+      ++secondaries;
+    }
+  }
+  for (const Body& b : v.bodies) {
+    if (b.role != BodyRole::kWheelset) continue;
+    EXPECT_EQ(b.contact.conicity, 0.25);
+    ++wheelsets;
+  }
+  EXPECT_GT(primaries, 0);
+  EXPECT_GT(secondaries, 0);
+  EXPECT_EQ(wheelsets, 4);
+  const auto message = [](VehicleDescription vehicle, const std::string& name, double value) {
+    try {
+      applyDesignParameter(vehicle, name, value);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(v, "conicity", 0.0),
+            "conicity: expected a value in (0, 1] (equivalent conicity), got 0");
+  EXPECT_EQ(message(loadConfig(1), "conicity", 0.2),
+            "conicity: the vehicle has no wheelset with lateral data");
+  EXPECT_EQ(message(loadConfig(1), "primary_lateral_stiffness", 1e6),
+            "primary_lateral_stiffness: the vehicle's elements of that stage have no lateral data");
+  EXPECT_NE(message(loadVehicle(test::sourcePath("models/config1_3d.urdf")), "yaw_damping", 1e5)
+                .find("yaw_damping: the vehicle has no yaw damper"),
+            std::string::npos);
+}
+
 TEST(DesignParametersTest, AirSpringsAreSecondaries) {
   VehicleDescription v = loadConfig(2);
   // Its damper is in series with the lower spring: 0 would make the model singular.
