@@ -179,7 +179,9 @@ endif()
 # SkyHook runs, 4 speeds) has mode shapes, the critical map, 4 + 1 frequency responses, 2 figures
 # per controlled run and 3 per speed: 23; 5.2 (config 2, one SkyHook run) adds the air spring and
 # has one controlled run: 22.
-foreach(report "section_5_1;23" "section_5_2;22")
+# config1_3d (one SkyHook run, 4 speeds, no air spring): 1 + 1 + 5 + 2 + 3 x 4 = 21 vertical
+# figures, and the lateral ones: the stability figure and 2 per speed: 30.
+foreach(report "section_5_1;23" "section_5_2;22" "config1_3d;30")
   list(GET report 0 study)
   list(GET report 1 figures)
   set(report_dir ${CMAKE_CURRENT_BINARY_DIR}/${study}_report)

@@ -6,10 +6,12 @@
 
 #include "analysis/frequency_sweeps.h"
 #include "analysis/spectrum.h"
+#include "analysis/stability.h"
 #include "model/free_free_beam.h"
 #include "model/number_text.h"
 #include "model/semi_active_damper.h"
 #include "run/vehicle_layout.h"
+#include "statespace/linear_model.h"
 #include "statespace/state_space_model.h"
 #include "study/run_naming.h"
 #include "study/study_tables.h"
@@ -384,6 +386,113 @@ void addSpeedFigures(std::vector<Figure>& figures, const StudyResults& results,
   }
 }
 
+// With the lateral plane: the passive vehicle's root locus and least damping against speed in the
+// study's plane (the linear model, every oscillatory mode from 10 km/h to twice the fastest run or
+// past the critical speed), then per speed the carbody's lateral, roll and yaw accelerations (the
+// 3-D time histories) and the comfort points' lateral-acceleration PSDs.
+void addLateralFigures(std::vector<Figure>& figures, const StudyResults& results,
+                       const VehicleDescription& vehicle,
+                       const std::vector<std::vector<RunTrace>>& traces) {
+  const StudyDescription& study = results.study;
+  if (study.plane == Plane::kVertical) return;
+  const VehicleLayout layout(vehicle, false, study.plane, study.weight);
+  const LinearModel model(layout);
+  const StateMatrixAtSpeed calc_a = [&](double v) { return model.calcA(v); };
+  const double top = *std::max_element(study.speeds_m_s.begin(), study.speeds_m_s.end()) * kMsToKmh;
+  std::vector<LocusPoint> locus;
+  const double last = std::max(2.0 * top, 300.0);
+  for (int k = 0; k <= 120; ++k)
+    locus.push_back(calcLocusPoint(calc_a, (10.0 + (last - 10.0) * k / 120) / kMsToKmh));
+  const CriticalSpeed critical = findCriticalSpeed(calc_a, locus, 0.1 / kMsToKmh);
+  Figure figure = makeFigure(
+      "lateral_stability", "Lateral stability, " + getVehicleName(vehicle),
+      "The passive vehicle's linear model in the study's plane (" +
+          std::string(getPlaneName(study.plane)) +
+          "): every oscillatory mode's eigenvalue from 10 to " + formatNumber(last, "%.0f") +
+          " km/h (left, Im against Re, Re from -100 1/s), and the least damping ratio against "
+          "speed (right)" +
+          (critical.found ? "; the critical speed " +
+                                formatNumber(critical.speed_m_s * kMsToKmh, "%.1f") + " km/h marked"
+                          : "") +
+          ".",
+      2, 1300, 600);
+  Panel root;
+  root.title = "root locus", root.x_label = "Re lambda [1/s]",
+  root.y_label = "Im lambda / 2 pi [Hz]";
+  root.legend = false;
+  Series points;
+  points.points = true;
+  for (const LocusPoint& p : locus)
+    for (const LocusMode& m : p.modes)
+      points.x.push_back(m.eigenvalue.real()), points.y.push_back(m.frequency_Hz);
+  // The overdamped wheelset modes reach far to the left: the axis shows the lightly damped ones.
+  double right = 1.0;
+  for (double re : points.x) right = std::max(right, 1.1 * re);
+  root.x_min = -100.0, root.x_max = right;
+  root.series.push_back(points);
+  Panel least;
+  least.title = "least stable mode", least.x_label = "speed [km/h]";
+  least.y_label = "damping ratio [-]";
+  least.legend = false;
+  Series line;
+  for (const LocusPoint& p : locus)
+    if (const LocusMode* m = p.getLeastStable())
+      line.x.push_back(p.speed_m_s * kMsToKmh), line.y.push_back(m->damping_ratio);
+  least.series.push_back(line);
+  if (critical.found)
+    least.markers = {{critical.speed_m_s * kMsToKmh,
+                      "V_crit " + formatNumber(critical.speed_m_s * kMsToKmh, "%.0f")}};
+  figure.panels = {root, least};
+  figures.push_back(std::move(figure));
+
+  const std::vector<std::string> lateral = findLateralAccelerationChannels(results.quantities);
+  for (size_t s = 0; s < study.speeds_m_s.size(); ++s) {
+    const std::string speed = getSpeedText(study.speeds_m_s[s]);
+    const std::string tag = getSpeedTag(study.speeds_m_s[s]);
+    Figure history = makeFigure(
+        "lateral_acc_" + tag,
+        "Carbody lateral, roll and yaw accelerations at " + speed + ", " + getVehicleName(vehicle),
+        "The carbody's lateral (m/s^2), roll and yaw (rad/s^2) accelerations, every run, over " +
+            formatNumber(TraceWindows{}.window_s) + " s after settling, at " + speed + ".",
+        1, 1300, 330 * static_cast<int>(lateral.size()));
+    for (const std::string& channel : lateral) {
+      Panel panel;
+      panel.title = channel, panel.x_label = "t [s]";
+      panel.y_label = channel.find(".y.") != std::string::npos ? "acceleration [m/s^2]"
+                                                               : "acceleration [rad/s^2]";
+      for (size_t r = 0; r < study.runs.size(); ++r)
+        panel.series.push_back(makeSeries(study.runs[r].label,
+                                          getColumn(traces[r][s].window, "time_s"),
+                                          getColumn(traces[r][s].window, channel)));
+      history.panels.push_back(std::move(panel));
+    }
+    if (!history.panels.empty()) figures.push_back(std::move(history));
+    Figure psd = makeFigure(
+        "psd_lateral_" + tag,
+        "Lateral acceleration PSD at the comfort points at " + speed + ", " +
+            getVehicleName(vehicle),
+        "Welch PSD of the lateral acceleration at each comfort point (at the supports' height), "
+        "every run, at " +
+            speed + ".",
+        static_cast<int>(std::min<size_t>(3, results.comfort_points.size())), 1300, 560);
+    for (size_t p = 0; p < results.comfort_points.size(); ++p) {
+      Panel panel;
+      panel.title = results.comfort_points[p].label;
+      panel.x_label = "f [Hz]", panel.y_label = "PSD [(m/s^2)^2/Hz]";
+      panel.log_x = panel.log_y = true;
+      panel.x_max = 100.0;
+      for (size_t r = 0; r < study.runs.size(); ++r) {
+        const Spectrum& spectrum = results.runs[r][s].lateral_psd.at(p);
+        panel.x_min = spectrum.frequency_Hz.size() > 1 ? spectrum.frequency_Hz[1] : 0.1;
+        panel.series.push_back(
+            makeSeries(study.runs[r].label, spectrum.frequency_Hz, spectrum.psd));
+      }
+      psd.panels.push_back(std::move(panel));
+    }
+    if (!psd.panels.empty()) figures.push_back(std::move(psd));
+  }
+}
+
 // For each K_PC sweep: force ratio and mean variation % against K_PC (section 5.1.1), and the
 // support points' PSD for every K_PC (Fig. 5.7).
 void addSweepFigures(std::vector<Figure>& figures, const StudyResults& results,
@@ -463,6 +572,7 @@ std::vector<Figure> makeReportFigures(const StudyResults& results,
   addAirSpring(figures, vehicle);
   addDamperFigures(figures, results, vehicle, traces);
   addSpeedFigures(figures, results, vehicle, traces);
+  addLateralFigures(figures, results, vehicle, traces);
   addSweepFigures(figures, results, vehicle);
   return figures;
 }

@@ -22,6 +22,8 @@ RunTrace extractRunTrace(const TimeHistory& history, const std::vector<StudyQuan
   const size_t first = findFirstSampleAt(time, settle);
   const size_t end = findFirstSampleAt(time, settle + windows.window_s);
   std::vector<std::string> channels = findBendingAccelerationChannels(quantities);
+  for (const std::string& channel : findLateralAccelerationChannels(quantities))
+    channels.push_back(channel);
   if (!dampers.empty()) {
     trace.damper = dampers[0].name;
     for (const char* suffix : {".u_R", ".I_R", ".I", ".u_F"})
@@ -48,6 +50,15 @@ RunTrace extractRunTrace(const TimeHistory& history, const std::vector<StudyQuan
     trace.force_N.push_back(history.columns[force][k]);
   }
   return trace;
+}
+
+std::vector<std::string> findLateralAccelerationChannels(
+    const std::vector<StudyQuantity>& quantities) {
+  std::vector<std::string> channels;
+  for (const StudyQuantity& q : quantities)
+    if (q.label == "y_A" || q.label == "phi_A" || q.label == "psi_A")
+      channels.push_back(q.acceleration_channel);
+  return channels;
 }
 
 }  // namespace railsim

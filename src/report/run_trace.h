@@ -20,8 +20,9 @@ struct TraceWindows {
 };
 
 struct RunTrace {
-  // time_s and, over [settle, settle + window_s), each bending mode's acceleration and the
-  // first damper's u_R, I_R, I, u_F (those the run has).
+  // time_s and, over [settle, settle + window_s), each bending mode's acceleration, the
+  // carbody's lateral, roll and yaw accelerations (with the lateral plane) and the first damper's
+  // u_R, I_R, I, u_F (those the run has).
   TimeHistory window;
   std::string damper;                     // the first semi-active damper; empty: none
   std::vector<double> rate_m_s, force_N;  // its (dL', u_F) after the settling time
@@ -32,6 +33,11 @@ struct RunTrace {
 RunTrace extractRunTrace(const TimeHistory& history, const std::vector<StudyQuantity>& quantities,
                          const std::vector<DamperChannels>& dampers, double settle_s,
                          const TraceWindows& windows = {});
+
+// The acceleration channels of the carbody's lateral quantities (y_A, phi_A, psi_A: a study with
+// the lateral plane), in that order.
+std::vector<std::string> findLateralAccelerationChannels(
+    const std::vector<StudyQuantity>& quantities);
 
 // The acceleration channels of the bending modes among the quantities (labelled G_<i>).
 std::vector<std::string> findBendingAccelerationChannels(

@@ -254,6 +254,8 @@ RunSummary summarizeRun(const TimeHistory& history, const std::vector<StudyQuant
           calcSperlingIndex(std::vector<double>(a.begin() + first, a.end()), rate, study.sperling);
     if (study.plane != Plane::kVertical) {
       const std::vector<double> lateral = sum(point.lateral_terms);
+      summary.lateral_psd.push_back(
+          calcWelchPsd(std::vector<double>(lateral.begin() + first, lateral.end()), rate, welch));
       const std::vector<double> wd = applyWeighting(lateral, rate, ComfortWeighting::kWd);
       comfort.wd_rms_m_s2 = calcRms(wd, first);
       if (countWholeBlocks(time, study.settle_s) > 0)

@@ -83,6 +83,7 @@ struct RunSummary {
   std::vector<double> damper_force_rms;                    // per damper, N
   std::vector<bool> damper_in_mean;  // per damper: has a passive counterpart (calcMeanDamperForce)
   std::vector<Spectrum> support_psd;                       // per support quantity, (m/s^2)^2/Hz
+  std::vector<Spectrum> lateral_psd;  // with the lateral plane: per comfort point, its lateral acc.
   std::vector<ComfortSummary> comfort;                     // per comfort point
   std::vector<std::string> notes;                          // what the run was
   double wall_s = 0.0;                                     // simulation's wall time

@@ -38,6 +38,30 @@ class CliReportTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// A 3-D study's report adds the lateral figures: the passive vehicle's root locus and least
+// damping (its critical speed marked: 269.4 km/h by stability, to 0.1 km/h), the carbody's lateral,
+// roll and yaw accelerations and the comfort points' lateral PSDs per speed; and the lateral
+// columns on the page.
+TEST_F(CliReportTest, AThreeDimensionalStudyAddsTheLateralFigures) {
+  const fs::path path = dir_ / "three.toml";
+  std::ofstream(path) << "vehicle = \"" << test::sourcePath("models/config1_3d.urdf")
+                      << "\"\nplane = \"3d\"\nspeeds_km_h = [160]\nduration_s = 7\n"
+                         "settle_s = 1\npsd_segment = 1024\n[track]\nspectrum = \"ore-b176-low\"\n"
+                         "[[run]]\nlabel = \"SkyHook\"\ncontroller = \"skyhook\"\n";
+  const fs::path out = dir_ / "three";
+  const test::RunResult r = run("report " + path.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* file :
+       {"lateral_stability.png", "lateral_stability.svg", "lateral_acc_160kmh.png",
+        "psd_lateral_160kmh.svg", "psd_support_160kmh.png"})
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+  const std::string page = test::readText((out / "index.html").string());
+  EXPECT_NE(page.find("lateral_stability.png"), std::string::npos);
+  EXPECT_NE(page.find("the critical speed 269."), std::string::npos);
+  EXPECT_NE(page.find("<th>centre Wd</th>"), std::string::npos);
+  EXPECT_NE(page.find("<th>psi_A</th>"), std::string::npos);
+}
+
 TEST_F(CliReportTest, WritesTheStudyFilesTheFiguresAndThePage) {
   const std::string study =
       writeStudy("r.toml", "models/config2.urdf",
