@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 #include "analysis/frequency_response.h"
 #include "track/track_profile.h"
@@ -34,6 +36,85 @@ FrequencySweep calcFrequencySweep(const StateSpaceModel& model, const VehicleDes
     std::vector<std::complex<double>> row(x.data() + n_c, x.data() + n_c + n_f);
     for (const SupportPoint& p : supports)
       row.push_back(model.getEndJacobian(p.element, p.upper).cast<std::complex<double>>().dot(x));
+    sweep.frequency_Hz.push_back(f);
+    sweep.points.push_back(point);
+    sweep.response.push_back(std::move(row));
+  }
+  return sweep;
+}
+
+HarmonicInput parseHarmonicInput(const std::string& name) {
+  if (name == "vertical") return HarmonicInput::kVertical;
+  if (name == "cross-level") return HarmonicInput::kCrossLevel;
+  if (name == "alignment") return HarmonicInput::kAlignment;
+  throw std::invalid_argument("expected vertical, cross-level or alignment, got \"" + name + "\"");
+}
+
+FrequencySweep calcFrequencySweep(const LinearModel& model, const std::vector<SweepPoint>& points,
+                                  HarmonicInput input) {
+  const VehicleLayout& layout = model.getLayout();
+  const VehicleDescription& vehicle = layout.getVehicle();
+  const bool lateral = layout.getPlane() != Plane::kVertical;
+  FrequencySweep sweep;
+  for (const Coordinate& c : layout.getFreeCoordinates()) sweep.channels.push_back(c.name);
+  const std::vector<SupportPoint>& supports = layout.getSupportPoints();
+  for (int axis : lateral ? std::vector<int>{2, 1} : std::vector<int>{2})
+    for (const SupportPoint& p : supports)
+      sweep.channels.push_back(vehicle.elements[p.element].name + (p.upper ? ".upper" : ".lower") +
+                               (axis == 2 ? ".z" : ".y"));
+  const std::vector<Coordinate>& constrained = layout.getConstrainedCoordinates();
+  const std::vector<int>& wheelsets = layout.getWheelsets();
+  const auto wheelsetOf = [&](int body) {
+    return static_cast<int>(std::find(wheelsets.begin(), wheelsets.end(), body) -
+                            wheelsets.begin());
+  };
+  const Coordinate::Kind driven = input == HarmonicInput::kVertical
+                                      ? Coordinate::Kind::kWheelsetBounce
+                                      : Coordinate::Kind::kWheelsetRoll;
+  bool has_input = input == HarmonicInput::kAlignment &&
+                   model.getNumInputs() > 2 * static_cast<int>(constrained.size());
+  for (const Coordinate& c : constrained) has_input = has_input || c.kind == driven;
+  if (!has_input)
+    throw std::invalid_argument(std::string("the ") + getPlaneName(layout.getPlane()) +
+                                " plane has no " +
+                                (input == HarmonicInput::kVertical     ? "vertical profile"
+                                 : input == HarmonicInput::kCrossLevel ? "cross-level"
+                                                                       : "alignment") +
+                                " input");
+  const std::vector<double> offsets = calcWheelsetOffsets(vehicle);
+  const int n_c = static_cast<int>(constrained.size()), n_f = model.getNumFree();
+  const int n = model.getNumStates(), n_u = model.getNumInputs();
+  for (const SweepPoint& point : points) {
+    const double f = point.speed_m_s / point.wavelength_m;
+    const std::complex<double> jw(0.0, 2 * M_PI * f);
+    // As the vertical sweep: each input relative to the reference's z = sin(W t).
+    const std::complex<double> reference =
+        calcHarmonicWheelsetPhasors({0.0}, point.wavelength_m, 1.0)(0);
+    const Eigen::VectorXcd z =
+        calcHarmonicWheelsetPhasors(offsets, point.wavelength_m, 1.0) / reference;
+    Eigen::VectorXcd x_c = Eigen::VectorXcd::Zero(n_c), u = Eigen::VectorXcd::Zero(n_u);
+    if (input != HarmonicInput::kAlignment) {
+      for (int k = 0; k < n_c; ++k)
+        if (constrained[k].kind == driven) x_c(k) = z(wheelsetOf(constrained[k].body));
+    } else {
+      for (int k = 2 * n_c; k < n_u; ++k) u(k) = z(k - 2 * n_c);
+    }
+    u.head(n_c) = jw * x_c;
+    u.segment(n_c, n_c) = x_c;
+    const Eigen::MatrixXcd lhs = jw * Eigen::MatrixXcd::Identity(n, n) -
+                                 model.calcA(point.speed_m_s).cast<std::complex<double>>();
+    const Eigen::VectorXcd v0 =
+        lhs.partialPivLu().solve(model.calcB(point.speed_m_s).cast<std::complex<double>>() * u);
+    Eigen::VectorXcd x(n_c + n_f);
+    x << x_c, v0.segment(n_f, n_f);
+    std::vector<std::complex<double>> row(x.data() + n_c, x.data() + n_c + n_f);
+    for (int axis : lateral ? std::vector<int>{2, 1} : std::vector<int>{2})
+      for (const SupportPoint& p : supports) {
+        const std::vector<double>& jacobian = layout.getEnd(p.element, p.upper).jacobian[axis];
+        std::complex<double> value = 0.0;
+        for (int k = 0; k < n_c + n_f; ++k) value += jacobian[k] * x(k);
+        row.push_back(value);
+      }
     sweep.frequency_Hz.push_back(f);
     sweep.points.push_back(point);
     sweep.response.push_back(std::move(row));

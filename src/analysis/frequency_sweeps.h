@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/vehicle_description.h"
+#include "statespace/linear_model.h"
 #include "statespace/state_space_model.h"
 
 namespace railsim {
@@ -30,6 +31,18 @@ struct FrequencySweep {
 
 FrequencySweep calcFrequencySweep(const StateSpaceModel& model, const VehicleDescription& vehicle,
                                   const std::vector<SweepPoint>& points);
+
+// The same for any plane's linear model (lateral, 3d) and one harmonic track component: the
+// vertical profile (each wheelset's bounce), the cross-level (each wheelset's roll, per radian)
+// or the alignment (y_a under each wheelset), (j W I - A(V)) v0 = B(V) u0 with
+// u0 = {j W x_C0; x_C0; y_a0}. Channels: the free coordinates, then the support points' "<...>.z"
+// and, with the lateral plane, their ".y". A component the model has no input for (the alignment
+// in the vertical plane, the vertical profile in the lateral plane) throws std::invalid_argument.
+enum class HarmonicInput { kVertical, kCrossLevel, kAlignment };
+HarmonicInput parseHarmonicInput(
+    const std::string& name);  // "vertical", "cross-level", "alignment"
+FrequencySweep calcFrequencySweep(const LinearModel& model, const std::vector<SweepPoint>& points,
+                                  HarmonicInput input);
 
 // n points with the frequency spaced evenly from f_min to f_max at a fixed speed (wavelength
 // v / f) or at a fixed wavelength (speed f lambda).

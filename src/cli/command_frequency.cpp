@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -9,10 +10,13 @@
 #include "analysis/modal_analysis.h"
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "cli/run_options.h"
 #include "cli/table_output.h"
 #include "cli/track_options.h"
 #include "model/model_error.h"
 #include "model/model_loader.h"
+#include "run/plane.h"
+#include "statespace/linear_model.h"
 #include "statespace/state_space_model.h"
 
 namespace railsim {
@@ -32,14 +36,32 @@ VehicleDescription loadForCommand(const Arguments& args, const char* command) {
 
 int runFrfCommand(const std::vector<std::string>& words, std::ostream& out) {
   const Arguments args(words, {"--speed", "--wavelength", "--fmin", "--fmax", "--points", "--modes",
-                               "--csv", "--mat"});
+                               "--csv", "--mat", "--plane", "--input", "--weight-terms"});
   const TableOutput output(args);
   if (args.has("--speed") == args.has("--wavelength"))
     throw UsageError(
         "frf expects either --speed KMH (wavelength varied) or --wavelength M "
         "(speed varied)");
+  Plane plane = Plane::kVertical;
+  try {
+    plane = parsePlane(args.get("--plane", "vertical"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--plane: ") + e.what());
+  }
+  if (plane == Plane::kLateral)
+    throw UsageError(
+        "--plane: frf takes vertical or 3d (the lateral plane's response: --plane 3d "
+        "--input alignment or cross-level)");
+  if (plane == Plane::kVertical)
+    for (const char* option : {"--input", "--weight-terms"})
+      if (args.has(option)) throw UsageError(std::string(option) + ": an option of --plane 3d");
+  HarmonicInput input = HarmonicInput::kVertical;
+  try {
+    input = parseHarmonicInput(args.get("--input", "vertical"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--input: ") + e.what());
+  }
   const VehicleDescription vehicle = loadForCommand(args, "frf");
-  const StateSpaceModel model(vehicle);
   const double f_min = args.getPositive("--fmin", 0.1, kMaxFrequency_Hz),
                f_max = args.getPositive("--fmax", 30.0, kMaxFrequency_Hz);
   const int n = args.getInt("--points", 600, 2, 1000000);
@@ -50,9 +72,16 @@ int runFrfCommand(const std::vector<std::string>& words, std::ostream& out) {
                                 n)
           : makeSpeedSweep(args.getNumber("--wavelength", 0, kMinWavelength_m, kMaxWavelength_m),
                            f_min, f_max, n);
-  const FrequencySweep sweep = calcFrequencySweep(model, vehicle, points);
+  std::optional<VehicleLayout> layout;
+  if (plane == Plane::k3d) layout.emplace(vehicle, false, plane, getWeightTerms(args));
+  const FrequencySweep sweep = layout
+                                   ? calcFrequencySweep(LinearModel(*layout), points, input)
+                                   : calcFrequencySweep(StateSpaceModel(vehicle), vehicle, points);
 
-  out << "railsim frf " << args.positional()[0] << ": response per metre of track amplitude, "
+  out << "railsim frf " << args.positional()[0] << ": "
+      << (layout ? "3d, " + args.get("--input", "vertical") + " input, " : std::string())
+      << "response per " << (input == HarmonicInput::kCrossLevel ? "radian" : "metre")
+      << " of track amplitude, "
       << (args.has("--speed") ? "speed " + args.get("--speed") + " km/h, wavelength varied"
                               : "wavelength " + args.get("--wavelength") + " m, speed varied")
       << ", " << f_min << "-" << f_max << " Hz\n\n";

@@ -11,6 +11,8 @@
 
 #include "analysis/frequency_response.h"
 #include "model/model_loader.h"
+#include "run/engine.h"
+#include "statespace/linear_model.h"
 #include "statespace/state_space_simulator.h"
 #include "support/test_paths.h"
 #include "track/track_profile.h"
@@ -115,6 +117,60 @@ TEST_F(Config1Sweep, ResponseIsTheRatioOfASimulatedRunToItsRearWheelsetInput) {
   }
   // The carbody bounces visibly here, so its phase is checked too.
   EXPECT_GT(std::abs(response(v, lambda, "carbody.z")), 1e-2);
+}
+
+// The 3-D linear model's sweep (frf --plane 3d): on the vertical profile the symmetric coach's
+// vertical channels are the vertical sweep's; on the alignment each channel is the ratio of a
+// simulated 3-D run's steady state to its rear wheelset's alignment, as above.
+TEST(Config1Sweep3d, VerticalInputIsTheVerticalSweepAndAlignmentIsTheSimulatedRatio) {
+  const VehicleDescription vehicle = loadVehicle(test::sourcePath("models/config1_3d.urdf"));
+  const VehicleLayout layout(vehicle, false, Plane::k3d);
+  const LinearModel model(layout);
+  const std::vector<SweepPoint> points = makeWavelengthSweep(160 / 3.6, 0.2, 25.0, 60);
+  const FrequencySweep vertical = calcFrequencySweep(StateSpaceModel(vehicle), vehicle, points);
+  const FrequencySweep three = calcFrequencySweep(model, points, HarmonicInput::kVertical);
+  for (size_t c = 0; c < vertical.channels.size(); ++c) {
+    const size_t t = std::find(three.channels.begin(), three.channels.end(), vertical.channels[c]) -
+                     three.channels.begin();
+    ASSERT_LT(t, three.channels.size()) << vertical.channels[c];
+    for (size_t k = 0; k < points.size(); ++k)
+      EXPECT_LT(std::abs(three.response[k][t] - vertical.response[k][c]),
+                1e-9 * std::abs(vertical.response[k][c]) + 1e-12)
+          << vertical.channels[c] << " at " << vertical.frequency_Hz[k] << " Hz";
+  }
+  // The alignment, 2 Hz at 160 km/h, against a 60 s run of the 3-D state-space engine.
+  const double v = 160 / 3.6, lambda = v / 2.0, omega = 2 * M_PI * 2.0;
+  const ProfileExcitation alignment(std::make_shared<HarmonicProfile>(lambda, 1e-3), v,
+                                    calcWheelsetOffsets(vehicle), 11.0);
+  TrackExcitation track;
+  track.alignment = &alignment, track.speed_m_s = v;
+  SimulationOptions options;
+  options.duration_s = 60.0;  // the carbody's lateral mode (0.36 Hz, xi 0.12) decays by 1e-6
+  const TimeHistory history = makeEngine(EngineKind::kStateSpace, layout)->simulate(track, options);
+  const size_t first = static_cast<size_t>(50.0 / options.output_interval_s);
+  const auto fit = [&](const std::string& channel) {
+    const int c = history.findChannel(channel);
+    EXPECT_GT(c, 0) << channel;
+    const std::vector<double>& x = history.columns[c];
+    return fitPhasor({history.columns[0].begin() + first, history.columns[0].end()},
+                     {x.begin() + first, x.end()}, omega);
+  };
+  const int rear = layout.getWheelsets().front();
+  const std::complex<double> input = fit(vehicle.bodies[rear].name + ".alignment");
+  ASSERT_NEAR(std::abs(input), 1e-3, 1e-9);
+  const FrequencySweep sweep = calcFrequencySweep(model, {{v, lambda}}, HarmonicInput::kAlignment);
+  double largest = 0.0;
+  for (const auto& h : sweep.response[0]) largest = std::max(largest, std::abs(h));
+  EXPECT_GT(largest, 0.5);
+  for (size_t c = 0; c < sweep.channels.size(); ++c) {
+    if (sweep.channels[c].find(".upper.") != std::string::npos) continue;  // points: not channels
+    const std::complex<double> h = sweep.response[0][c], simulated = fit(sweep.channels[c]) / input;
+    EXPECT_LT(std::abs(simulated - h), 1e-6 * largest + 1e-4 * std::abs(h)) << sweep.channels[c];
+  }
+  // No alignment input in the vertical plane: refused.
+  EXPECT_THROW(
+      calcFrequencySweep(LinearModel(VehicleLayout(vehicle)), points, HarmonicInput::kAlignment),
+      std::invalid_argument);
 }
 
 TEST_F(Config1Sweep, SweepsSpanTheirFrequencies) {

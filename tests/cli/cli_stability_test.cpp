@@ -375,5 +375,24 @@ TEST_F(CliStabilityTest, ModesOfEveryPlane) {
   EXPECT_NE(plane.err.find("--plane: "), std::string::npos) << plane.err;
 }
 
+// railsim frf --plane 3d: the lateral channels on the alignment; options of the wrong plane in one
+// line.
+TEST_F(CliStabilityTest, FrequencyResponseInThreeDimensions) {
+  const std::string coach = test::sourcePath("models/config1_3d.urdf");
+  const test::RunResult r = run("frf " + coach + " --plane 3d --input alignment --speed 160");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("3d, alignment input, response per metre"), std::string::npos) << r.out;
+  // The carbody's lateral mode (0.36 Hz) amplifies the alignment about 2.4 times.
+  const double peak = findNumber(r.out, "carbody.y");
+  EXPECT_GT(peak, 1.5);
+  EXPECT_LT(peak, 4.0);
+  for (const char* bad : {" --input alignment --speed 160", " --plane lateral --speed 160",
+                          " --plane 3d --input sideways --speed 160"}) {
+    const test::RunResult e = run("frf " + coach + bad);
+    EXPECT_EQ(e.status, 2) << bad;
+    EXPECT_EQ(e.err.rfind("railsim: --", 0), 0u) << e.err;
+  }
+}
+
 }  // namespace
 }  // namespace railsim
