@@ -342,9 +342,16 @@ std::vector<ResultGrid> layOutResultTable(const ResultTable& table, const StudyR
         if (column.shown != Shown::kRowBelow) continue;
         ResultGrid::Row below{
             "  " + column.label + (column.unit.empty() ? "" : " [" + column.unit + "]"), {}, true};
-        for (const auto& cell : cells)
-          below.cells.push_back(formatResultCell(
-              calcResultCell(table, c, {results, r, speed, cell.second}), column.format));
+        // Under the item's first cell; empty under its other columns' cells.
+        for (size_t k = 0; k < cells.size(); ++k) {
+          const size_t item = cells[k].second;
+          bool first = true;
+          for (size_t j = 0; j < k; ++j) first = first && cells[j].second != item;
+          below.cells.push_back(
+              first ? formatResultCell(calcResultCell(table, c, {results, r, speed, item}),
+                                       column.format)
+                    : "");
+        }
         grid.rows.push_back(below);
       }
     }

@@ -167,6 +167,31 @@ TEST_F(ResultColumnsTest, TheSweepsMessageIsExactAndRefusesWhatIsNotOne) {
   EXPECT_THROW(findSummaryCell(tables, "no_such_cell"), std::logic_error);
 }
 
+// A row below (a variation %) in a table with several cells per item: one value per item, under
+// its first cell.
+TEST_F(ResultColumnsTest, ARowBelowHasOneValuePerItem) {
+  std::vector<ResultTable> tables = makeResultTables(getResults());
+  ResultTable& comfort = tables[2];
+  ASSERT_EQ(comfort.name, "comfort");
+  ResultColumn below;
+  below.key = "wb_variation_below", below.label = "Wb variation", below.unit = "%";
+  below.format = "%.3f", below.shown = ResultColumn::Shown::kRowBelow;
+  below.calc = [](const CellContext& c) { return ResultCell{100.0 + c.item, std::nullopt}; };
+  comfort.columns.push_back(below);
+  const std::vector<ResultGrid> grids = layOutResultTable(comfort, getResults(), 0);
+  ASSERT_EQ(grids.size(), 1u);
+  const ResultGrid& grid = grids[0];
+  ASSERT_EQ(grid.rows.size(), 3u);  // passive, SkyHook, SkyHook's row below
+  const ResultGrid::Row& row = grid.rows[2];
+  EXPECT_TRUE(row.below);
+  EXPECT_EQ(row.label, "  Wb variation [%]");
+  const size_t points = getResults().comfort_points.size();
+  ASSERT_EQ(row.cells.size(), grid.headers.size());
+  // Cells are column by column, item by item: the first column's cells carry the values.
+  for (size_t k = 0; k < row.cells.size(); ++k)
+    EXPECT_EQ(row.cells[k], k < points ? formatNumber(100.0 + k, "%.3f") : "") << k;
+}
+
 TEST_F(ResultColumnsTest, SummaryKeysAreTheSweepsColumns) {
   // The keys a sweep's figures and users' scripts read (docs: README, sweep.csv).
   const std::vector<ResultTable> tables = makeResultTables(getResults());
