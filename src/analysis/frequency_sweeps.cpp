@@ -71,9 +71,12 @@ FrequencySweep calcFrequencySweep(const LinearModel& model, const std::vector<Sw
   const Coordinate::Kind driven = input == HarmonicInput::kVertical
                                       ? Coordinate::Kind::kWheelsetBounce
                                       : Coordinate::Kind::kWheelsetRoll;
-  bool has_input = input == HarmonicInput::kAlignment &&
-                   model.getNumInputs() > 2 * static_cast<int>(constrained.size());
-  for (const Coordinate& c : constrained) has_input = has_input || c.kind == driven;
+  // The alignment has its own inputs after u = {x_C'; x_C}; the others drive constrained ones.
+  bool has_input = false;
+  if (input == HarmonicInput::kAlignment)
+    has_input = model.getNumInputs() > 2 * static_cast<int>(constrained.size());
+  else
+    for (const Coordinate& c : constrained) has_input = has_input || c.kind == driven;
   if (!has_input)
     throw std::invalid_argument(std::string("the ") + getPlaneName(layout.getPlane()) +
                                 " plane has no " +

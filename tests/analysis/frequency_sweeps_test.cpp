@@ -167,10 +167,25 @@ TEST(Config1Sweep3d, VerticalInputIsTheVerticalSweepAndAlignmentIsTheSimulatedRa
     const std::complex<double> h = sweep.response[0][c], simulated = fit(sweep.channels[c]) / input;
     EXPECT_LT(std::abs(simulated - h), 1e-6 * largest + 1e-4 * std::abs(h)) << sweep.channels[c];
   }
-  // No alignment input in the vertical plane: refused.
-  EXPECT_THROW(
-      calcFrequencySweep(LinearModel(VehicleLayout(vehicle)), points, HarmonicInput::kAlignment),
-      std::invalid_argument);
+  // No alignment or cross-level input in the vertical plane: refused.
+  for (const HarmonicInput lateral : {HarmonicInput::kAlignment, HarmonicInput::kCrossLevel})
+    EXPECT_THROW(calcFrequencySweep(LinearModel(VehicleLayout(vehicle)), points, lateral),
+                 std::invalid_argument);
+  // A slow cross-level (0.02 Hz, 2.2 km) without the weight's terms turns the vehicle rigidly
+  // with the track: the carbody rolls one radian per radian. With them its weight leans it
+  // further out over the soft secondary (the pendulum term): more than one.
+  const auto calcRoll = [&](WeightTerms weight) {
+    const FrequencySweep roll = calcFrequencySweep(
+        LinearModel(VehicleLayout(vehicle, false, Plane::k3d, weight)),
+        makeWavelengthSweep(160 / 3.6, 0.02, 0.03, 2), HarmonicInput::kCrossLevel);
+    const size_t c = std::find(roll.channels.begin(), roll.channels.end(), "carbody.roll") -
+                     roll.channels.begin();
+    EXPECT_LT(c, roll.channels.size());
+    return std::abs(roll.response[0].at(c));
+  };
+  // (up to the dynamics, (f / f_sway)^2 = (0.02 / 0.36)^2 = 3e-3)
+  EXPECT_NEAR(calcRoll(WeightTerms::kNone), 1.0, 5e-3);
+  EXPECT_GT(calcRoll(WeightTerms::kRoll), 1.1);
 }
 
 TEST_F(Config1Sweep, SweepsSpanTheirFrequencies) {
