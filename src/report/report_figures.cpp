@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "analysis/frequency_sweeps.h"
 #include "analysis/spectrum.h"
@@ -61,6 +62,40 @@ const std::vector<double>& getColumn(const TimeHistory& history, const std::stri
   static const std::vector<double> kNone;
   const int c = history.findChannel(name);
   return c < 0 ? kNone : history.columns[c];
+}
+
+// A channel of every run's window at speed `speed` (run_trace.h), against time.
+Panel makeWindowPanel(const StudyDescription& study,
+                      const std::vector<std::vector<RunTrace>>& traces, size_t speed,
+                      const std::string& channel, std::string y_label) {
+  Panel panel;
+  panel.title = channel, panel.x_label = "t [s]", panel.y_label = std::move(y_label);
+  for (size_t r = 0; r < study.runs.size(); ++r)
+    panel.series.push_back(makeSeries(study.runs[r].label,
+                                      getColumn(traces[r][speed].window, "time_s"),
+                                      getColumn(traces[r][speed].window, channel)));
+  return panel;
+}
+
+// An acceleration PSD panel, log-log from the first bin above 0 Hz of `grid` to 100 Hz.
+Panel makePsdPanel(std::string title, const Spectrum& grid) {
+  Panel panel;
+  panel.title = std::move(title);
+  panel.x_label = "f [Hz]", panel.y_label = "PSD [(m/s^2)^2/Hz]";
+  panel.log_x = panel.log_y = true;
+  panel.x_min = grid.frequency_Hz.size() > 1 ? grid.frequency_Hz[1] : 0.1;
+  panel.x_max = 100.0;
+  return panel;
+}
+
+// The same with one series per run: spectrum(r) is run r's.
+Panel makeRunsPsdPanel(std::string title, const StudyDescription& study,
+                       const std::function<const Spectrum&(size_t run)>& spectrum) {
+  Panel panel = makePsdPanel(std::move(title), spectrum(0));
+  for (size_t r = 0; r < study.runs.size(); ++r)
+    panel.series.push_back(
+        makeSeries(study.runs[r].label, spectrum(r).frequency_Hz, spectrum(r).psd));
+  return panel;
 }
 
 // Fig. 3.3: the flexible body's free-free mode shapes along it, with its support points.
@@ -315,15 +350,9 @@ void addSpeedFigures(std::vector<Figure>& figures, const StudyResults& results,
           "Thesis Fig. 5.2: the bending modes' accelerations, every run, over " +
               formatNumber(TraceWindows{}.window_s) + " s after settling, at " + speed + ".",
           1, 1300, 330 * static_cast<int>(bending.size()));
-      for (const std::string& channel : bending) {
-        Panel panel;
-        panel.title = channel, panel.x_label = "t [s]", panel.y_label = "acceleration [m/s^2]";
-        for (size_t r = 0; r < study.runs.size(); ++r)
-          panel.series.push_back(makeSeries(study.runs[r].label,
-                                            getColumn(traces[r][s].window, "time_s"),
-                                            getColumn(traces[r][s].window, channel)));
-        figure.panels.push_back(std::move(panel));
-      }
+      for (const std::string& channel : bending)
+        figure.panels.push_back(
+            makeWindowPanel(study, traces, s, channel, "acceleration [m/s^2]"));
       figures.push_back(std::move(figure));
     }
 
@@ -337,18 +366,9 @@ void addSpeedFigures(std::vector<Figure>& figures, const StudyResults& results,
     size_t support = 0;
     for (const StudyQuantity& q : results.quantities) {
       if (!q.support) continue;
-      Panel panel;
-      panel.title = q.label + " (" + q.acceleration_channel + ")";
-      panel.x_label = "f [Hz]", panel.y_label = "PSD [(m/s^2)^2/Hz]";
-      panel.log_x = panel.log_y = true;
-      panel.x_max = 100.0;
-      for (size_t r = 0; r < study.runs.size(); ++r) {
-        const Spectrum& spectrum = results.runs[r][s].support_psd[support];
-        panel.x_min = spectrum.frequency_Hz.size() > 1 ? spectrum.frequency_Hz[1] : 0.1;
-        panel.series.push_back(
-            makeSeries(study.runs[r].label, spectrum.frequency_Hz, spectrum.psd));
-      }
-      psd.panels.push_back(std::move(panel));
+      psd.panels.push_back(makeRunsPsdPanel(
+          q.label + " (" + q.acceleration_channel + ")", study,
+          [&](size_t r) -> const Spectrum& { return results.runs[r][s].support_psd[support]; }));
       ++support;
     }
     if (!psd.panels.empty()) figures.push_back(std::move(psd));
@@ -455,17 +475,11 @@ void addLateralFigures(std::vector<Figure>& figures, const StudyResults& results
         "The carbody's lateral (m/s^2), roll and yaw (rad/s^2) accelerations, every run, over " +
             formatNumber(TraceWindows{}.window_s) + " s after settling, at " + speed + ".",
         1, 1300, 330 * static_cast<int>(lateral.size()));
-    for (const std::string& channel : lateral) {
-      Panel panel;
-      panel.title = channel, panel.x_label = "t [s]";
-      panel.y_label = channel.find(".y.") != std::string::npos ? "acceleration [m/s^2]"
-                                                               : "acceleration [rad/s^2]";
-      for (size_t r = 0; r < study.runs.size(); ++r)
-        panel.series.push_back(makeSeries(study.runs[r].label,
-                                          getColumn(traces[r][s].window, "time_s"),
-                                          getColumn(traces[r][s].window, channel)));
-      history.panels.push_back(std::move(panel));
-    }
+    for (const std::string& channel : lateral)
+      history.panels.push_back(makeWindowPanel(study, traces, s, channel,
+                                               channel.find(".y.") != std::string::npos
+                                                   ? "acceleration [m/s^2]"
+                                                   : "acceleration [rad/s^2]"));
     if (!history.panels.empty()) figures.push_back(std::move(history));
     Figure psd = makeFigure(
         "psd_lateral_" + tag,
@@ -475,20 +489,10 @@ void addLateralFigures(std::vector<Figure>& figures, const StudyResults& results
         "every run, at " +
             speed + ".",
         static_cast<int>(std::min<size_t>(3, results.comfort_points.size())), 1300, 560);
-    for (size_t p = 0; p < results.comfort_points.size(); ++p) {
-      Panel panel;
-      panel.title = results.comfort_points[p].label;
-      panel.x_label = "f [Hz]", panel.y_label = "PSD [(m/s^2)^2/Hz]";
-      panel.log_x = panel.log_y = true;
-      panel.x_max = 100.0;
-      for (size_t r = 0; r < study.runs.size(); ++r) {
-        const Spectrum& spectrum = results.runs[r][s].lateral_psd.at(p);
-        panel.x_min = spectrum.frequency_Hz.size() > 1 ? spectrum.frequency_Hz[1] : 0.1;
-        panel.series.push_back(
-            makeSeries(study.runs[r].label, spectrum.frequency_Hz, spectrum.psd));
-      }
-      psd.panels.push_back(std::move(panel));
-    }
+    for (size_t p = 0; p < results.comfort_points.size(); ++p)
+      psd.panels.push_back(makeRunsPsdPanel(
+          results.comfort_points[p].label, study,
+          [&](size_t r) -> const Spectrum& { return results.runs[r][s].lateral_psd.at(p); }));
     if (!psd.panels.empty()) figures.push_back(std::move(psd));
   }
 }
@@ -536,14 +540,9 @@ void addSweepFigures(std::vector<Figure>& figures, const StudyResults& results,
       size_t support = 0;
       for (const StudyQuantity& q : results.quantities) {
         if (!q.support) continue;
-        Panel panel;
-        panel.title = q.label + " at " + getSpeedText(study.speeds_m_s[s]);
-        panel.x_label = "f [Hz]", panel.y_label = "PSD [(m/s^2)^2/Hz]";
-        panel.log_x = panel.log_y = true;
-        panel.legend = s == 0 && support == 0;
         const Spectrum& passive = results.runs[0][s].support_psd[support];
-        panel.x_min = passive.frequency_Hz.size() > 1 ? passive.frequency_Hz[1] : 0.1;
-        panel.x_max = 100.0;
+        Panel panel = makePsdPanel(q.label + " at " + getSpeedText(study.speeds_m_s[s]), passive);
+        panel.legend = s == 0 && support == 0;
         panel.series.push_back(makeSeries("passive", passive.frequency_Hz, passive.psd, 7, true));
         for (size_t k = 0; k < runs.size(); ++k) {
           const Spectrum& c = results.runs[runs[k]][s].support_psd[support];
