@@ -365,7 +365,7 @@ TEST_F(CliStabilityTest, ModesOfEveryPlane) {
   for (const auto& value : l) EXPECT_TRUE(contains(t, value, 1e-9)) << value;
   ASSERT_EQ(b.size(), t.size());
   for (const auto& value : t) EXPECT_TRUE(contains(b, value, 1e-6)) << value;
-  // Bad input: one line each.
+  // Bad options: exit status 2, the message naming the option.
   const test::RunResult speed = run("modes " + coach + " --speed 200");
   EXPECT_EQ(speed.status, 2);
   EXPECT_NE(speed.err.find("--speed: an option of --plane lateral and 3d"), std::string::npos)
