@@ -41,17 +41,21 @@ std::vector<size_t> selectHistoryColumns(const TimeHistory& history, const Study
   return columns;
 }
 
+// The results' shape from the study's passive layout.
+StudyResults describeStudyResults(const StudyDescription& study, const VehicleLayout& passive) {
+  StudyResults results;
+  results.study = study;
+  results.quantities = findStudyQuantities(passive);
+  results.dampers = findDamperChannels(passive.getVehicle(), study.plane);
+  results.comfort_points = findComfortPoints(passive);
+  return results;
+}
+
 }  // namespace
 
 StudyResults describeStudyResults(const StudyDescription& study,
                                   const VehicleDescription& vehicle) {
-  const VehicleLayout passive(vehicle, false, study.plane, study.weight);
-  StudyResults results;
-  results.study = study;
-  results.quantities = findStudyQuantities(passive);
-  results.dampers = findDamperChannels(vehicle, study.plane);
-  results.comfort_points = findComfortPoints(passive);
-  return results;
+  return describeStudyResults(study, VehicleLayout(vehicle, false, study.plane, study.weight));
 }
 
 StudyResults runStudy(const StudyDescription& study, const VehicleDescription& vehicle,
@@ -61,7 +65,7 @@ StudyResults runStudy(const StudyDescription& study, const VehicleDescription& v
   const VehicleLayout passive(vehicle, false, study.plane, study.weight);
   const bool any_control = controls.size() > 1;
   const VehicleLayout semi_active(vehicle, any_control, study.plane, study.weight);
-  StudyResults results = describeStudyResults(study, vehicle);
+  StudyResults results = describeStudyResults(study, passive);
   const size_t n_runs = study.runs.size(), n_speeds = study.speeds_m_s.size();
   results.runs.assign(n_runs, std::vector<RunSummary>(n_speeds));
 
